@@ -1,0 +1,39 @@
+# make demo: create .venv, install the pinned stack, train the default job (UR10 reach, DQN,
+#            budget=cpu), print its leaderboard row and write its learning-curve plot.
+# make test: create .venv, install the pinned stack, run the test suite (smoke budgets).
+PYTHON ?= python3.11
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+DEMO_RUNS := results/runs/demo
+
+.PHONY: demo test install reproduce leaderboard plots clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	MUJOCO_GL=egl $(PY) -m bench.train
+	$(PY) -m bench.leaderboard --records $(DEMO_RUNS) --out $(DEMO_RUNS)/leaderboard.csv --show ur10/reach/dqn
+	$(PY) -m bench.plots --records $(DEMO_RUNS) --out plots/demo
+
+test: $(STAMP)
+	MUJOCO_GL=egl $(PY) -m pytest
+
+# Regenerate every committed result from the committed records (no training).
+leaderboard: $(STAMP)
+	$(PY) -m bench.leaderboard
+plots: $(STAMP)
+	$(PY) -m bench.plots
+
+# Re-run the UR10 Tab. 4-5 reproduction on both cores (~see README for its wall time).
+reproduce: $(STAMP)
+	$(PY) -m bench.reproduce experiment=ur10_tab4_5 hydra/launcher=local
+
+clean:
+	rm -rf $(DEMO_RUNS) plots/demo

@@ -1,0 +1,65 @@
+"""TorchRL algorithms, one module per algorithm, behind one small interface.
+
+A module exposes `build(cfg, observation_spec, action_spec) -> Algorithm` and
+`incompatibility(observation_spec, action_spec) -> str | None` (why it cannot act in these spaces).
+On-policy vs off-policy, replay, schedules: all the algorithm's business, not the runner's.
+"""
+from __future__ import annotations
+
+import importlib
+
+import torch
+from tensordict import TensorDictBase
+from torchrl.data import Categorical
+
+ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn": "algos.dqn"}
+
+
+class AlgoConfigError(ValueError):
+    """The algorithm is unknown or cannot act in the task's spaces."""
+
+
+class Algorithm:
+    """What the runner drives: act, learn from collected frames, save and restore."""
+
+    frames_per_batch: int = 1  # frames the runner collects between two calls to `update`
+    updates: int = 0           # learner updates so far (gradient steps, or table updates)
+
+    def act(self, td: TensorDictBase, explore: bool) -> TensorDictBase:
+        raise NotImplementedError
+
+    def update(self, batch: TensorDictBase) -> dict[str, float]:
+        """Learn from `batch` (transitions with a "next" sub-tensordict); returns scalars to log."""
+        raise NotImplementedError
+
+    def state_dict(self) -> dict:
+        return {}
+
+    def load_state_dict(self, state: dict) -> None:
+        pass
+
+
+def module(name: str):
+    if name not in ALGOS:
+        raise AlgoConfigError(f"unknown algo {name!r}; valid: {', '.join(sorted(ALGOS))}")
+    return importlib.import_module(ALGOS[name])
+
+
+def build(cfg, observation_spec, action_spec) -> Algorithm:
+    mod = module(cfg["name"])
+    reason = mod.incompatibility(observation_spec, action_spec)
+    if reason:
+        raise AlgoConfigError(f"algo {cfg['name']} cannot run this task: {reason}")
+    return mod.build(cfg, observation_spec, action_spec)
+
+
+def discrete_actions(action_spec) -> str | None:
+    """None if actions are one integer from a finite set, else why not."""
+    if isinstance(action_spec, Categorical) and action_spec.shape == torch.Size([]):
+        return None
+    return f"it needs one discrete action, the task's action spec is {type(action_spec).__name__}" \
+           f"{tuple(action_spec.shape)}"
+
+
+def episodes_ended(batch: TensorDictBase) -> int:
+    return int(batch["next", "done"].sum())

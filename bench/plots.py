@@ -1,0 +1,113 @@
+"""python -m bench.plots [--records DIR] [--out DIR]
+
+Regenerates every figure from run records: for each experiment and task, learning curves of its
+final metric and success rate (IQM over seeds with 95% bootstrap bands, x = env steps), and for each
+experiment with a paper table, ours-vs-paper bars.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from bench.reference import PROJECT_ROOT, experiment_tables, load_paper_table, paper_value  # noqa: E402
+from bench.stats import curve_estimates, estimate, load_curves, load_runs  # noqa: E402
+
+
+def _slug(text: str) -> str:
+    return text.replace("/", "_")
+
+
+def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
+    written = []
+    done = runs[runs.status == "completed"]
+    for (experiment, task), group in done.groupby(["experiment", "task"]):
+        metrics = [group.final_metric.iloc[0], "success_rate"]
+        fig, axes = plt.subplots(1, len(metrics), figsize=(5.5 * len(metrics), 4), squeeze=False)
+        for ax, metric in zip(axes[0], metrics):
+            for algo, runs_of_algo in group.groupby("algo"):
+                curves, steps = load_curves(runs_of_algo.run_dir, metric)
+                if curves is None:
+                    continue
+                iqm, low, high = curve_estimates(curves)
+                line, = ax.plot(steps, iqm, label=f"{algo} (n={len(curves)})")
+                ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
+            if metric in ("steps_to_target", "steps_to_complete") and "optimal_steps" in \
+                    pd.read_csv(Path(group.run_dir.iloc[0]) / "eval.csv").columns:
+                optimal, steps = load_curves(group.run_dir, "optimal_steps")
+                ax.axhline(optimal.mean(), color="k", linestyle=":", label="optimal (mean)")
+            ax.set_xlabel("env steps")
+            ax.set_ylabel(f"{metric} (IQM, 95% CI)")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+        fig.suptitle(f"{experiment}: {task}")
+        fig.tight_layout()
+        path = out_dir / experiment / f"{_slug(task)}_curves.png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
+    written, paper_table = [], load_paper_table()
+    done = runs[runs.status == "completed"]
+    for experiment, rows in experiment_tables().items():
+        bars = []
+        for row in rows:
+            finals = done[(done.task == row["task"]) & (done.algo == row["algo"])].final_metrics
+            values = [f[row["metric"]] for f in finals if row["metric"] in f]
+            if not values:
+                continue
+            est = estimate(values)
+            paper, _ = paper_value(row.get("paper"), paper_table)
+            bars.append((f"{row['task']}\n{row['algo']}\n{row['metric']}", est, paper))
+        if not bars:
+            continue
+        fig, ax = plt.subplots(figsize=(max(5, 1.8 * len(bars)), 4))
+        for i, (label, est, paper) in enumerate(bars):
+            ax.bar(i, est.iqm, color="tab:blue", alpha=0.8,
+                   label="ours (IQM, 95% CI)" if i == 0 else None)
+            ax.errorbar(i, est.iqm, yerr=[[est.iqm - est.iqm_ci[0]], [est.iqm_ci[1] - est.iqm]],
+                        color="k", capsize=4)
+            if paper is not None:
+                ax.scatter(i, paper, marker="D", color="tab:red", zorder=3,
+                           label="paper" if i == 0 or "paper" not in
+                           ax.get_legend_handles_labels()[1] else None)
+        ax.set_xticks(range(len(bars)), [b[0] for b in bars], fontsize=7)
+        ax.set_title(f"{experiment}: ours vs paper")
+        ax.grid(axis="y", alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        path = out_dir / experiment / "paper_vs_ours.png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--records", type=Path, default=PROJECT_ROOT / "results" / "records")
+    parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "plots")
+    args = parser.parse_args(argv)
+    runs = load_runs(args.records) if args.records.is_dir() else pd.DataFrame()
+    if runs.empty:
+        print(f"error: no run records (summary.json) under {args.records}", file=sys.stderr)
+        return 2
+    written = learning_curves(runs, args.out) + paper_bars(runs, args.out)
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,114 @@
+"""The run record: the one format every tool reads (DESIGN.md, "Run record").
+
+    config.yaml   fully resolved config
+    eval.csv      one row per evaluation
+    train.csv     training scalars
+    summary.json  status, final metrics, totals, versions, git commit, error
+    checkpoint/   what resume needs
+
+Every file is written whole to a temporary name and renamed over the old one, so a killed run
+leaves either the previous version or the new one, never half a file.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import platform
+import subprocess
+import tempfile
+from pathlib import Path
+
+import torch
+
+EVAL_COLUMNS = ("frames", "env_steps", "updates", "episodes", "wall_s", "return_mean", "return_std",
+                "success_rate", "ep_len_mean", "n_episodes")
+RECORD_FILES = ("config.yaml", "eval.csv", "train.csv", "summary.json")
+CHECKPOINT = Path("checkpoint") / "state.pt"
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
+def atomic_write(path: Path, data: bytes | str) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data.encode() if isinstance(data, str) else data)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600 files; records are for sharing
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def rows_to_csv(rows: list[dict], leading: tuple[str, ...] = ()) -> str:
+    columns = list(leading) + sorted({k for row in rows for k in row} - set(leading))
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return buffer.getvalue()
+
+
+def stack_versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+    versions = {"python": platform.python_version()}
+    for package in ("torch", "torchrl", "tensordict", "numpy", "mujoco", "hydra-core", "rliable"):
+        try:
+            versions[package] = version(package)
+        except PackageNotFoundError:
+            pass
+    return versions
+
+
+def git_commit() -> str | None:
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5,
+                             cwd=Path(__file__).resolve().parent)
+        return out.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+class RunRecord:
+    def __init__(self, run_dir: Path):
+        self.dir = Path(run_dir)
+        self.eval_rows: list[dict] = []
+        self.train_rows: list[dict] = []
+
+    # ---------------------------------------------------------------------------- reading
+    @property
+    def summary(self) -> dict | None:
+        path = self.dir / "summary.json"
+        return json.loads(path.read_text()) if path.exists() else None
+
+    def load_checkpoint(self) -> dict | None:
+        path = self.dir / CHECKPOINT
+        return torch.load(path, weights_only=False) if path.exists() else None
+
+    # ---------------------------------------------------------------------------- writing
+    def write_config(self, config_yaml: str) -> None:
+        atomic_write(self.dir / "config.yaml", config_yaml)
+
+    def flush_tables(self) -> None:
+        atomic_write(self.dir / "eval.csv", rows_to_csv(self.eval_rows, EVAL_COLUMNS))
+        atomic_write(self.dir / "train.csv", rows_to_csv(self.train_rows, ("env_steps", "updates")))
+
+    def save_checkpoint(self, state: dict) -> None:
+        # The tables travel inside the checkpoint: a resumed run restores them from the same
+        # instant as the learner, so a crash between the two writes cannot duplicate a row.
+        buffer = io.BytesIO()
+        torch.save({**state, "eval_rows": self.eval_rows, "train_rows": self.train_rows}, buffer)
+        atomic_write(self.dir / CHECKPOINT, buffer.getvalue())
+
+    def restore_tables(self, checkpoint: dict) -> None:
+        self.eval_rows, self.train_rows = list(checkpoint["eval_rows"]), list(checkpoint["train_rows"])
+
+    def write_summary(self, **fields) -> None:
+        summary = {**fields, "versions": stack_versions(), "git_commit": git_commit()}
+        atomic_write(self.dir / "summary.json", json.dumps(summary, indent=2, default=float) + "\n")

@@ -1,0 +1,119 @@
+"""python -m bench.reproduce experiment=<name> [overrides ...] [--root DIR] [--no-run]
+
+Runs the sweep an experiment config declares (through bench.train, so resume and failure records
+work as for any sweep), keeps the small record files of every run under
+<root>/records/<name>/<task>/<algo>/seed_<n>/, and writes <root>/tables/<name>.{csv,md} (paper
+value, ours as IQM with 95% CI over n seeds, verdict), the leaderboard and the plots.
+Extra overrides go to the sweep, e.g. `hydra/launcher=local` to use both cores, or `budget=smoke`.
+"""
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from bench import leaderboard, plots
+from bench.record import RECORD_FILES, atomic_write
+from bench.reference import PROJECT_ROOT, experiment_tables, load_paper_table, paper_value, verdict
+from bench.stats import estimate, load_runs
+
+
+def collect_records(runs_dir: Path, records_dir: Path) -> int:
+    """Copy config/eval/train/summary of every run (never checkpoints) into the records tree."""
+    count = 0
+    for summary in runs_dir.rglob("summary.json"):
+        run = summary.parent
+        target = records_dir / run.relative_to(runs_dir)
+        target.mkdir(parents=True, exist_ok=True)
+        for name in RECORD_FILES:
+            if (run / name).exists():
+                shutil.copy2(run / name, target / name)
+        count += 1
+    return count
+
+
+def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
+    paper_table, rows = load_paper_table(), []
+    done = runs[runs.status == "completed"]
+    for spec in experiment_tables()[name]:
+        mine = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])]
+        finals = [f[spec["metric"]] for f in done[(done.task == spec["task"]) &
+                                                  (done.algo == spec["algo"])].final_metrics
+                  if spec["metric"] in f]
+        paper, source = paper_value(spec.get("paper"), paper_table)
+        row = {"task": spec["task"], "algo": spec["algo"], "metric": spec["metric"],
+               "paper_value": paper, "paper_source": source, "n_seeds": len(finals),
+               "n_failed": int(mine.status.isin(["failed", "diverged"]).sum())}
+        if finals:
+            est = estimate(finals)
+            goal = mine.metric_goals.iloc[0].get(spec["metric"], "max")
+            row.update(iqm=round(est.iqm, 3), ci_low=round(est.iqm_ci[0], 3),
+                       ci_high=round(est.iqm_ci[1], 3), mean=round(est.mean, 3),
+                       env_steps=int(done[(done.task == spec["task"]) &
+                                          (done.algo == spec["algo"])].env_steps.mean()),
+                       verdict=verdict(goal, paper, est.iqm_ci))
+        rows.append(row)
+    return pd.DataFrame(rows, columns=["task", "algo", "metric", "paper_value", "paper_source",
+                                       "iqm", "ci_low", "ci_high", "mean", "n_seeds", "n_failed",
+                                       "env_steps", "verdict"])
+
+
+def to_markdown(table: pd.DataFrame, name: str) -> str:
+    lines = [f"# {name}: ours vs paper", "",
+             "Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable), final evaluation "
+             "of each run. Verdict: `reproduced` if the paper value lies in our CI.", "",
+             "| task | algo | metric | paper | ours IQM [95% CI] | mean | n | failed | env steps | verdict |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in table.itertuples():
+        paper = "" if pd.isna(r.paper_value) else f"{r.paper_value:g} ({r.paper_source})"
+        ours = "" if pd.isna(r.iqm) else f"{r.iqm:.2f} [{r.ci_low:.2f}, {r.ci_high:.2f}]"
+        mean = "" if pd.isna(r.mean) else f"{r.mean:.2f}"
+        steps = "" if pd.isna(r.env_steps) else f"{int(r.env_steps)}"
+        lines.append(f"| {r.task} | {r.algo} | {r.metric} | {paper} | {ours} | {mean} | {r.n_seeds} "
+                     f"| {r.n_failed} | {steps} | {'' if pd.isna(r.verdict) else r.verdict} |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("overrides", nargs="*", help="experiment=<name> and sweep overrides")
+    parser.add_argument("--root", type=Path, default=PROJECT_ROOT / "results",
+                        help="where runs/, records/, tables/ and leaderboard.csv go")
+    parser.add_argument("--plots", type=Path, default=PROJECT_ROOT / "plots")
+    parser.add_argument("--no-run", action="store_true", help="only rebuild tables from records")
+    args = parser.parse_args(argv)
+    names = [o.split("=", 1)[1] for o in args.overrides if o.startswith("experiment=")]
+    tables = experiment_tables()
+    if len(names) != 1 or names[0] not in tables:
+        print(f"error: give one experiment=<name>; valid: {', '.join(sorted(tables))}", file=sys.stderr)
+        return 2
+    name = names[0]
+    runs_dir, records_dir = args.root / "runs" / name, args.root / "records" / name
+    if not args.no_run:
+        command = [sys.executable, "-m", "bench.train", "-m", *args.overrides,
+                   f"hydra.sweep.dir={runs_dir}"]
+        code = subprocess.call(command, cwd=PROJECT_ROOT)
+        if code == 2:
+            return 2
+        collect_records(runs_dir, records_dir)
+    runs = load_runs(records_dir) if records_dir.is_dir() else pd.DataFrame()
+    if runs.empty:
+        print(f"error: no records under {records_dir}", file=sys.stderr)
+        return 2
+    table = experiment_table(name, runs)
+    tables_dir = args.root / "tables"
+    atomic_write(tables_dir / f"{name}.csv", table.to_csv(index=False))
+    atomic_write(tables_dir / f"{name}.md", to_markdown(table, name))
+    print(to_markdown(table, name))
+    leaderboard.main(["--records", str(args.root / "records"), "--out",
+                      str(args.root / "leaderboard.csv")])
+    plots.main(["--records", str(args.root / "records"), "--out", str(args.plots)])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,217 @@
+"""One training run, start to finish: build, (resume,) collect, update, evaluate, record.
+
+The runner knows nothing of simulators or learners beyond the two seams: `tasks.make` gives a
+TorchRL env, `algos.build` an `Algorithm` (act / update / state_dict).
+"""
+from __future__ import annotations
+
+import logging
+import math
+import random
+import signal
+import time
+import traceback
+from dataclasses import asdict, dataclass
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+import torch
+from omegaconf import DictConfig, OmegaConf
+from tqdm import tqdm
+
+import algos
+import tasks
+from bench.loggers import MetricLogger
+from bench.record import RunRecord
+
+logging.getLogger("torchrl").setLevel(logging.WARNING)  # its per-buffer INFO lines drown the bar
+EVAL_SEED_OFFSET = 1_000_003  # evaluation episodes never share the training env's random stream
+
+
+class Diverged(RuntimeError):
+    """A learner produced a non-finite loss or value."""
+
+
+@dataclass
+class Counters:
+    env_steps: int = 0
+    updates: int = 0
+    episodes: int = 0
+    wall_s: float = 0.0
+    next_eval: int = 0
+    next_train_log: int = 0
+    episode_return: float = 0.0
+    episode_length: int = 0
+
+
+def seed_everything(seed: int) -> None:
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def rng_states() -> dict:
+    return {"python": random.getstate(), "numpy": np.random.get_state(), "torch": torch.get_rng_state()}
+
+
+def restore_rng_states(states: dict) -> None:
+    random.setstate(states["python"])
+    np.random.set_state(states["numpy"])
+    torch.set_rng_state(states["torch"])
+
+
+def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int) -> dict:
+    """Mean over `n_episodes` deterministic-policy episodes; task metrics are read at each
+    episode's last step. Re-seeding first makes every evaluation see the same episodes."""
+    env.set_seed(seed)
+    returns, lengths, successes, metrics = [], [], [], {k: [] for k in metric_keys}
+    for _ in range(n_episodes):
+        with torch.no_grad():
+            trajectory = env.rollout(max_steps, policy=lambda td: algo.act(td, explore=False),
+                                     break_when_any_done=True)
+        last = trajectory[-1]["next"]
+        returns.append(float(trajectory["next", "reward"].sum()))
+        lengths.append(trajectory.shape[0])
+        successes.append(float(last["success"].any()))
+        for key in metric_keys:
+            metrics[key].append(float(last[key].float().mean()))
+    row = {"return_mean": float(np.mean(returns)), "return_std": float(np.std(returns)),
+           "success_rate": float(np.mean(successes)), "ep_len_mean": float(np.mean(lengths)),
+           "n_episodes": n_episodes}
+    row.update({key: float(np.mean(values)) for key, values in metrics.items()})
+    return row
+
+
+class _StopFlag:
+    """SIGTERM / SIGINT ask the loop to stop at the next batch boundary, where state is whole."""
+
+    def __init__(self):
+        self.requested = False
+
+    def __enter__(self):
+        self._previous = {sig: signal.signal(sig, self._handle) for sig in (signal.SIGTERM, signal.SIGINT)}
+        return self
+
+    def _handle(self, signum, frame):
+        self.requested = True
+
+    def __exit__(self, *exc):
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+
+def train(cfg: DictConfig, run_dir: Path) -> dict:
+    """Run (or resume) one job into `run_dir`; returns its summary. Never raises for a failed run:
+    the failure is recorded in summary.json with its error."""
+    record = RunRecord(run_dir)
+    previous = record.summary
+    if previous and previous.get("status") == "completed":
+        return previous
+    identity = {"task": f"{cfg.task.family}/{cfg.task.name}", "algo": cfg.algo.name,
+                "seed": int(cfg.seed), "budget": cfg.budget.name, "experiment": cfg.name}
+    record.write_config(OmegaConf.to_yaml(cfg, resolve=True))
+    counters = Counters()
+    try:
+        return _train(cfg, record, counters, identity)
+    except Exception as error:  # noqa: BLE001 - a failed run is recorded, the sweep goes on
+        status = "diverged" if isinstance(error, Diverged) else "failed"
+        record.flush_tables()
+        summary = dict(status=status, **identity, error=f"{type(error).__name__}: {error}",
+                       traceback=traceback.format_exc(), env_steps=counters.env_steps,
+                       wall_s=counters.wall_s, final_metrics={})
+        record.write_summary(**summary)
+        return summary
+
+
+def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
+    torch.set_num_threads(int(cfg.threads))
+    seed_everything(int(cfg.seed))
+    budget, task_cfg = cfg.budget, cfg.task
+    env = tasks.make(task_cfg, seed=int(cfg.seed))
+    eval_env = tasks.make(task_cfg, seed=int(cfg.seed) + EVAL_SEED_OFFSET, evaluation=True)
+    algo = algos.build(cfg.algo, env.observation_spec, env.action_spec)
+    logger = MetricLogger(cfg.logger, record.dir, identity)
+    metric_keys = list(task_cfg.metrics)
+    action_repeat = int(task_cfg.get("action_repeat", 1))
+    run_eval = partial(evaluate, eval_env, algo, int(budget.eval_episodes),
+                       int(task_cfg.max_episode_steps), metric_keys,
+                       int(cfg.seed) + EVAL_SEED_OFFSET)
+
+    def log_eval():
+        row = {"frames": c.env_steps * action_repeat, "env_steps": c.env_steps, "updates": c.updates,
+               "episodes": c.episodes, "wall_s": round(c.wall_s, 3), **run_eval()}
+        record.eval_rows.append(row)
+        logger.log("eval", row, c.env_steps)
+        c.next_eval += int(budget.eval_every)
+        record.flush_tables()
+
+    def checkpoint(carry):
+        env_state = env.get_state() if hasattr(env, "get_state") else None
+        record.save_checkpoint({"counters": asdict(c), "algo": algo.state_dict(), "env": env_state,
+                                "carry": carry, "rng": rng_states()})
+
+    state = record.load_checkpoint()
+    if state is not None:  # resume exactly where the checkpoint left off
+        record.restore_tables(state)
+        c.__dict__.update(state["counters"])
+        algo.load_state_dict(state["algo"])
+        if state["env"] is not None:
+            env.set_state(state["env"])
+        td = state["carry"]
+        restore_rng_states(state["rng"])
+    else:
+        td = env.reset()
+        log_eval()  # the untrained policy is the first point of every curve
+        checkpoint(td)
+
+    total = int(budget.total_steps)
+    started = time.perf_counter() - c.wall_s
+    with _StopFlag() as stop, tqdm(total=total, initial=c.env_steps, unit="step", dynamic_ncols=True,
+                                   disable=not cfg.progress, desc=identity["task"]) as bar:
+        while c.env_steps < total and not stop.requested:
+            frames = []
+            for _ in range(min(algo.frames_per_batch, total - c.env_steps)):
+                td = algo.act(td, explore=True)
+                transition, td = env.step_and_maybe_reset(td)
+                frames.append(transition)
+                c.episode_return += float(transition["next", "reward"].sum())
+                c.episode_length += 1
+                if bool(transition["next", "done"].any()):
+                    logger.log("train", {"episode_return": c.episode_return,
+                                         "episode_length": c.episode_length}, c.env_steps)
+                    c.episodes += 1
+                    c.episode_return, c.episode_length = 0.0, 0
+            batch = torch.stack(frames)
+            metrics = algo.update(batch)
+            if not all(math.isfinite(v) for v in metrics.values()):
+                raise Diverged(f"non-finite training scalars at step {c.env_steps}: {metrics}")
+            c.env_steps += len(frames)
+            c.updates = algo.updates
+            c.wall_s = time.perf_counter() - started
+            bar.update(len(frames))
+            if c.env_steps >= c.next_train_log:
+                row = {"env_steps": c.env_steps, "updates": c.updates, "episodes": c.episodes,
+                       "fps": round(c.env_steps / max(c.wall_s, 1e-9), 1), **metrics}
+                record.train_rows.append(row)
+                logger.log("train", row, c.env_steps)
+                c.next_train_log += int(budget.train_log_every)
+            if c.env_steps >= c.next_eval or c.env_steps >= total:
+                log_eval()
+                checkpoint(td)
+    c.wall_s = time.perf_counter() - started
+    if stop.requested:
+        checkpoint(td)
+        status = "interrupted"
+    else:
+        status = "completed"
+    final = record.eval_rows[-1] if record.eval_rows else {}
+    summary = dict(status=status, **identity, final_metric=task_cfg.final_metric,
+                   final_metrics={k: v for k, v in final.items() if k not in ("wall_s",)},
+                   metric_goals=OmegaConf.to_container(task_cfg.metric_goals),
+                   env_steps=c.env_steps, frames=c.env_steps * action_repeat, episodes=c.episodes,
+                   updates=c.updates, wall_s=round(c.wall_s, 3))
+    record.flush_tables()
+    record.write_summary(**summary)
+    logger.close()
+    return summary

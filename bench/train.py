@@ -1,0 +1,75 @@
+"""python -m bench.train [overrides]: one run, or a sweep with -m. See conf/config.yaml."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import hydra
+from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
+from omegaconf import DictConfig, OmegaConf
+
+from bench.config import CONF_DIR, ConfigError, validate, validate_command_line
+from bench.runner import train
+
+
+# "algo.lr=0.0001,budget=smoke" -> "algo.lr=0.0001,budget=smoke/"; nothing for a plain run.
+OmegaConf.register_new_resolver("variant", lambda dirname: f"{dirname}/" if dirname else "",
+                                replace=True)
+
+
+def summary_line(summary: dict, run_dir: Path) -> str:
+    final = summary.get("final_metrics", {})
+    name = summary.get("final_metric")
+    shown = [f"{name}={final[name]:.3g}"] if name in final else []
+    if "success_rate" in final:
+        shown.append(f"success_rate={final['success_rate']:.2f}")
+    head = f"{summary['status']}: {summary['task']} {summary['algo']} seed={summary['seed']}"
+    tail = f"env_steps={summary.get('env_steps', 0)} wall={summary.get('wall_s', 0):.0f}s -> {run_dir}"
+    if summary["status"] in ("failed", "diverged"):
+        return f"{head}: {summary['error']} ({tail})"
+    return " ".join([head + ":", *shown, f"({tail})"])
+
+
+def config_changes(old: DictConfig, new: DictConfig, prefix: str = "") -> list[str]:
+    """Dotted keys whose values differ between two resolved configs."""
+    keys = set(old) | set(new)
+    changed = []
+    for key in sorted(keys):
+        a, b = old.get(key), new.get(key)
+        if isinstance(a, DictConfig) and isinstance(b, DictConfig):
+            changed += config_changes(a, b, f"{prefix}{key}.")
+        elif a != b:
+            changed.append(f"{prefix}{key}")
+    return changed
+
+
+@hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
+def main(cfg: DictConfig) -> None:
+    run_dir = Path(HydraConfig.get().runtime.output_dir)
+    saved = run_dir / "config.yaml"
+    if saved.exists():  # resuming: the folder must hold this very run, not another config's
+        changed = [k for k in config_changes(OmegaConf.load(saved), OmegaConf.create(
+            OmegaConf.to_container(cfg, resolve=True))) if k != "progress"]
+        if changed:
+            print(f"error: {run_dir} holds a run with a different config ({', '.join(changed)}); "
+                  "pick another name=... or remove that folder", file=sys.stderr)
+            sys.exit(2)
+    summary = train(cfg, run_dir)
+    print(summary_line(summary, run_dir), flush=True)
+    multirun = HydraConfig.get().mode == RunMode.MULTIRUN
+    if summary["status"] in ("failed", "diverged") and not multirun:
+        sys.exit(1)  # a sweep goes on past a failed run; a single run reports it in its exit code
+
+
+def cli() -> None:
+    try:
+        validate_command_line(sys.argv[1:])
+    except ConfigError as error:
+        print(f"error: {error}", file=sys.stderr)
+        sys.exit(2)
+    main()
+
+
+if __name__ == "__main__":
+    cli()

@@ -1,0 +1,3 @@
+# Uniform random actions: the floor of every benchmark row.
+name: random
+frames_per_batch: 64

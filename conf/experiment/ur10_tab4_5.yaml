@@ -1,0 +1,30 @@
+# @package _global_
+# ur10_space_assembly_thesis Tab. 4-5 (§4.3-4.6): tabular Q-learning vs DQN on reach, DQN on
+# pick-and-place, each beside the random floor, 5 seeds. Run it with
+#   python -m bench.reproduce experiment=ur10_tab4_5
+defaults:
+  - override /budget: cpu
+
+name: ur10_tab4_5
+
+hydra:
+  sweeper:
+    params:
+      task: ur10/reach,ur10/pick_place
+      algo: random,qlearning,dqn
+      seed: 0,1,2,3,4
+
+# Rows of results/tables/ur10_tab4_5.{csv,md}: our metric beside the paper's value.
+table:
+  - {task: ur10/reach, algo: random, metric: steps_to_target,
+     paper: {source: ur10_thesis, table: "4.3.3", method: Untrained, task: reach, metric: steps_to_target}}
+  - {task: ur10/reach, algo: qlearning, metric: steps_to_target,
+     paper: {source: ur10_thesis, table: "4-5", method: Q-Learning, task: reach, metric: steps_to_target}}
+  - {task: ur10/reach, algo: dqn, metric: steps_to_target,
+     paper: {source: ur10_thesis, table: "4-5", method: Deep Q-Learning, task: reach, metric: steps_to_target}}
+  - {task: ur10/reach, algo: dqn, metric: optimal_steps}
+  - {task: ur10/pick_place, algo: random, metric: steps_to_complete}
+  - {task: ur10/pick_place, algo: qlearning, metric: steps_to_complete}
+  - {task: ur10/pick_place, algo: dqn, metric: steps_to_complete,
+     paper: {source: ur10_thesis, table: "4.6", method: Deep Q-Learning, task: pick-and-place, metric: steps_to_complete}}
+  - {task: ur10/pick_place, algo: dqn, metric: optimal_steps}

@@ -1,0 +1,2 @@
+# The run record (eval.csv, train.csv) only.
+name: csv

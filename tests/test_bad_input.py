@@ -1,0 +1,52 @@
+"""Bad input: one clear line naming the valid choices, exit code 2, no traceback, no run folder."""
+import pytest
+
+from tests.conftest import run_cli
+
+CASES = {
+    "task=nope": "unknown task 'nope'; valid: ur10/pick_place, ur10/reach",
+    "algo=nope": "unknown algo 'nope'; valid: dqn, qlearning, random",
+    "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
+    "seed=abc": "seed must be an integer >= 0, got 'abc'",
+    "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
+    "task.obs=pixels": "task ur10/reach has no obs mode 'pixels'; valid: state",
+}
+
+
+@pytest.mark.parametrize("override", list(CASES))
+def test_bad_input_is_one_line_and_exit_2(tmp_path, override):
+    run_dir = tmp_path / "run"
+    result = run_cli("bench.train", override, f"hydra.run.dir={run_dir}")
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert lines == [f"error: {CASES[override]}"], result.stderr
+    assert "Traceback" not in result.stdout
+    assert not run_dir.exists()
+
+
+def test_bad_value_in_a_sweep_starts_no_run(tmp_path):
+    result = run_cli("bench.train", "-m", "seed=0,x", "budget=smoke", f"hydra.sweep.dir={tmp_path / 's'}")
+    assert result.returncode == 2
+    assert result.stderr.strip() == "error: seed must be an integer >= 0, got 'x'"
+    assert not (tmp_path / "s").exists()
+
+
+def test_a_folder_holding_another_config_is_not_resumed(tmp_path):
+    run_dir = tmp_path / "run"
+    assert run_cli("bench.train", "budget=smoke", "progress=false",
+                   f"hydra.run.dir={run_dir}").returncode == 0
+    before = (run_dir / "eval.csv").read_text()
+    result = run_cli("bench.train", "budget=smoke", "algo.lr=0.5", f"hydra.run.dir={run_dir}")
+    assert result.returncode == 2
+    assert "holds a run with a different config (algo.lr)" in result.stderr
+    assert (run_dir / "eval.csv").read_text() == before
+
+
+def test_incompatible_algorithm_is_rejected():
+    import algos
+    from torchrl.data import Bounded, Composite, Unbounded
+    obs = Composite(observation=Unbounded(shape=(3,)))
+    continuous = Bounded(-1, 1, shape=(2,))
+    assert "state_index" in algos.module("qlearning").incompatibility(obs, continuous)
+    assert "discrete action" in algos.module("dqn").incompatibility(obs, continuous)
+    assert algos.module("random").incompatibility(obs, continuous) is None

@@ -1,0 +1,148 @@
+"""The runner end to end at smoke budgets: every task x algo, the record, determinism, resume."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from bench.config import options
+from bench.record import EVAL_COLUMNS
+from tests.conftest import ROOT, run_cli
+
+PAIRS = [(task, algo) for task in options("task") for algo in options("algo")]
+
+
+def train(run_dir: Path, *overrides, timeout=600):
+    return run_cli("bench.train", *overrides, "progress=false", f"hydra.run.dir={run_dir}",
+                   timeout=timeout)
+
+
+@pytest.mark.parametrize("task,algo", PAIRS)
+def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
+    result = train(tmp_path / "run", f"task={task}", f"algo={algo}", "budget=smoke")
+    assert result.returncode == 0, result.stderr[-2000:]
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["status"] == "completed"
+    assert summary["env_steps"] == 300
+    assert summary["final_metric"] in summary["final_metrics"]
+    assert result.stdout.strip().splitlines()[-1].startswith(f"completed: {task} {algo} seed=0")
+
+
+def test_record_schema(tmp_path):
+    run = tmp_path / "run"
+    assert train(run, "budget=smoke").returncode == 0
+    assert {p.name for p in run.iterdir()} >= {"config.yaml", "eval.csv", "train.csv",
+                                               "summary.json", "checkpoint"}
+    eval_csv = pd.read_csv(run / "eval.csv")
+    assert list(eval_csv.columns[:len(EVAL_COLUMNS)]) == list(EVAL_COLUMNS)
+    assert {"steps_to_target", "optimal_steps"} <= set(eval_csv.columns)
+    assert (eval_csv.frames == eval_csv.env_steps).all()  # action_repeat 1
+    assert eval_csv.env_steps.tolist() == [0, 150, 300]
+    summary = json.loads((run / "summary.json").read_text())
+    for key in ("status", "task", "algo", "seed", "budget", "final_metrics", "env_steps", "wall_s",
+                "versions", "git_commit"):
+        assert key in summary
+    assert summary["final_metrics"]["steps_to_target"] == eval_csv.steps_to_target.iloc[-1]
+    assert {"torch", "torchrl", "tensordict", "mujoco"} <= set(summary["versions"])
+    assert "env_steps" in pd.read_csv(run / "train.csv").columns
+    # rerunning a completed run changes nothing
+    before = (run / "eval.csv").read_text()
+    assert train(run, "budget=smoke").returncode == 0
+    assert (run / "eval.csv").read_text() == before
+
+
+def _eval_without_wall(run: Path) -> pd.DataFrame:
+    return pd.read_csv(run / "eval.csv").drop(columns=["wall_s"])
+
+
+@pytest.mark.parametrize("algo", ["dqn", "qlearning", "random"])
+def test_same_seed_same_eval_csv(tmp_path, algo):
+    overrides = [f"algo={algo}", "budget=smoke", "budget.total_steps=2600", "budget.eval_every=650",
+                 "algo.learning_starts_batches=2" if algo == "dqn" else "seed=3"]
+    for name in ("a", "b"):
+        assert train(tmp_path / name, *overrides).returncode == 0
+    pd.testing.assert_frame_equal(_eval_without_wall(tmp_path / "a"), _eval_without_wall(tmp_path / "b"))
+    other = train(tmp_path / "c", *overrides, "seed=1")
+    assert other.returncode == 0
+    assert not _eval_without_wall(tmp_path / "c").equals(_eval_without_wall(tmp_path / "a")) or \
+        algo == "qlearning"  # an untrained greedy table can score identically across seeds
+
+
+def test_killed_run_resumes_to_the_same_eval_csv(tmp_path):
+    overrides = ["algo=dqn", "budget=smoke", "budget.total_steps=3000", "budget.eval_every=500",
+                 "algo.learning_starts_batches=1", "progress=false"]
+    assert train(tmp_path / "whole", *overrides).returncode == 0
+
+    killed = tmp_path / "killed"
+    command = [sys.executable, "-m", "bench.train", *overrides, f"hydra.run.dir={killed}"]
+    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    while time.time() < deadline and process.poll() is None:
+        eval_csv = killed / "eval.csv"
+        if eval_csv.exists() and len(eval_csv.read_text().splitlines()) >= 4:  # 2 evals after 0
+            process.send_signal(signal.SIGKILL)  # no chance to save anything on the way out
+            break
+        time.sleep(0.05)
+    process.wait()
+    assert process.returncode == -signal.SIGKILL, "the run finished before it could be killed"
+    assert not (killed / "summary.json").exists() or \
+        json.loads((killed / "summary.json").read_text())["status"] != "completed"
+
+    resumed = train(killed, *overrides)
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    pd.testing.assert_frame_equal(_eval_without_wall(killed), _eval_without_wall(tmp_path / "whole"))
+    train_whole = pd.read_csv(tmp_path / "whole" / "train.csv").drop(columns=["fps"])
+    train_resumed = pd.read_csv(killed / "train.csv").drop(columns=["fps"])
+    pd.testing.assert_frame_equal(train_resumed, train_whole)
+
+
+def test_interrupted_run_is_recorded_and_resumes(tmp_path):
+    run = tmp_path / "run"
+    overrides = ["algo=qlearning", "budget=smoke", "budget.total_steps=200000",
+                 "budget.eval_every=1000"]
+    command = [sys.executable, "-m", "bench.train", *overrides, "progress=false",
+               f"hydra.run.dir={run}"]
+    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 300
+    while time.time() < deadline and not (run / "eval.csv").exists():
+        time.sleep(0.05)
+    time.sleep(1.0)
+    process.send_signal(signal.SIGTERM)
+    process.communicate(timeout=120)
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["status"] == "interrupted"
+    assert 0 < summary["env_steps"] < 200000
+
+
+def test_failed_run_in_a_sweep_is_recorded_and_the_sweep_goes_on(tmp_path):
+    sweep = tmp_path / "sweep"
+    result = run_cli("bench.train", "-m", "budget=smoke", "algo=random",
+                     "task.reward.shaping=progress,no_such_shaping", "progress=false",
+                     f"hydra.sweep.dir={sweep}")
+    assert result.returncode == 0, result.stderr[-2000:]
+    statuses = {p.parent.parent.name: json.loads(p.read_text())
+                for p in sweep.rglob("summary.json")}
+    assert len(statuses) == 2
+    failed = [s for s in statuses.values() if s["status"] == "failed"]
+    completed = [s for s in statuses.values() if s["status"] == "completed"]
+    assert len(failed) == 1 and len(completed) == 1
+    assert "no_such_shaping" in failed[0]["error"]
+
+    board = tmp_path / "board.csv"
+    assert run_cli("bench.leaderboard", "--records", str(sweep), "--out", str(board)).returncode == 0
+    rows = pd.read_csv(board)
+    assert (rows.n_failed == 1).all() and (rows.n_seeds == 1).all()
+
+
+def test_single_failed_run_exits_nonzero_with_one_line(tmp_path):
+    result = train(tmp_path / "run", "budget=smoke", "task.reward.shaping=no_such_shaping")
+    assert result.returncode == 1
+    assert "Traceback" not in result.stdout + result.stderr
+    assert json.loads((tmp_path / "run" / "summary.json").read_text())["status"] == "failed"

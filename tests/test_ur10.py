@@ -1,0 +1,136 @@
+"""The UR10 tasks are the thesis's: DH kinematics, the joint grid, eq. (4-1), reachable targets."""
+import numpy as np
+import pytest
+import torch
+from torchrl.envs.utils import check_env_specs
+
+from tasks.ur10 import dh_forward, grid_world, make
+from tests.conftest import compose_cfg
+
+REACH = compose_cfg("task=ur10/reach").task
+PICK = compose_cfg("task=ur10/pick_place").task
+
+
+def test_mujoco_model_matches_the_dh_table():
+    world = grid_world(make(REACH, 0).cfg)
+    held = [REACH.held_joints.wrist_2, REACH.held_joints.wrist_3]
+    base = np.array([0.0, 0.0, REACH.geometry.base_height])
+    for index in np.random.default_rng(0).integers(0, world.n_states, 25):
+        q = list(world.angles(index)) + held
+        expected = base + dh_forward(q, tool_length=REACH.geometry.tool_length)
+        np.testing.assert_allclose(world.ee[index], expected, atol=1e-6)
+
+
+def test_grid_is_the_thesis_grid():
+    env = make(REACH, 0)
+    assert env.world.shape == (16, 10, 11, 4)
+    assert env.world.n_states == 7040 and env.world.n_actions == 41
+    assert env.action_spec.space.n == 41
+    # action 16 + 3 sets the shoulder lift (2nd joint) to its 4th grid angle, -0.6 rad
+    pose = env.start_index
+    nxt, blocked = env.world.move(pose, 16 + 3)
+    if not blocked:
+        assert env.world.angles(nxt)[1] == pytest.approx(-0.6)
+        assert (env.world.angles(nxt)[[0, 2, 3]] == env.world.angles(pose)[[0, 2, 3]]).all()
+
+
+def test_specs_and_seeded_resets():
+    for cfg in (REACH, PICK):
+        check_env_specs(make(cfg, 0))
+        a, b = make(cfg, 7).reset(), make(cfg, 7).reset()
+        assert torch.equal(a["observation"], b["observation"])
+        assert not torch.equal(make(cfg, 8).reset()["observation"], a["observation"])
+
+
+def test_targets_lie_on_the_table_and_are_catchable():
+    env = make(REACH, 3)
+    for _ in range(10):
+        env.reset()
+        assert env.ball[2] == pytest.approx(REACH.geometry.table.top + REACH.geometry.ball_radius)
+        assert env.world.catch_states(env.ball, REACH.reward.catch_radius).any()
+
+
+def test_steps_to_set_is_a_shortest_path():
+    world = grid_world(make(REACH, 0).cfg)
+    goal = np.zeros(world.n_states, dtype=bool)
+    free = np.flatnonzero(~world.collides)
+    goal[free[100]] = True
+    dist = world.steps_to_set(goal)
+    assert dist[free[100]] == 0
+    # one move from the goal pose is one step away (when that move is not blocked)
+    for action in range(world.n_actions):
+        nxt, blocked = world.move(free[100], action)
+        if not blocked and nxt != free[100]:
+            assert dist[nxt] == 1
+    # never fewer steps than the number of joints that differ
+    for index in free[:200]:
+        differ = (world.coords(index) != world.coords(free[100])).sum()
+        assert dist[index] >= differ
+
+
+def _drive_optimally(env, td):
+    """Privileged controller: follow the BFS distance field down to the objective."""
+    for _ in range(env.max_steps):
+        target = env.world.catch_states(env._objective(), env.catch_radius)
+        dist = env.world.steps_to_set(target)
+        action = min(range(env.world.n_actions),
+                     key=lambda a: dist[env.world.move(env.pose, a)[0]])
+        td["action"] = torch.tensor(action)
+        td = env.step(td)
+        if td["next", "done"]:
+            return td
+        td = td["next"].clone()
+    return td
+
+
+@pytest.mark.parametrize("cfg", [REACH, PICK], ids=["reach", "pick_place"])
+def test_success_is_reachable_in_the_optimal_number_of_steps(cfg):
+    env = make(cfg, 11, evaluation=True)
+    for _ in range(3):
+        td = _drive_optimally(env, env.reset())
+        nxt = td["next"]
+        assert nxt["success"].item() and nxt["terminated"].item()
+        metric = cfg.metrics[0]
+        assert nxt[metric].item() == nxt["optimal_steps"].item() <= env.max_steps
+
+
+def test_random_policy_does_not_succeed():
+    env = make(REACH, 5)
+    rollout = env.rollout(2000, break_when_any_done=False)
+    successes = rollout["next", "success"].sum().item()
+    episodes = rollout["next", "done"].sum().item()
+    assert successes / max(episodes, 1) < 0.2
+
+
+def test_reward_follows_eq_4_1():
+    env = make(REACH, 0)
+    env.reset()
+    catch = np.flatnonzero(env.world.catch_states(env.ball, env.catch_radius))[0]
+    env.last_distance = 0.3
+    env.pose = catch
+    assert env._reward(env._distance()) == REACH.reward.reach_reward
+    env.stage = 0
+    assert env._reward(1.5) == pytest.approx((0.3 - 1.5) / 0.02 * 0.1 - 0.1 + REACH.reward.far_penalty)
+    env.shaping = "inverse_distance"
+    assert env._reward(0.25) == pytest.approx(4.0)
+    assert env._reward(1.5) == REACH.reward.far_penalty
+    env.shaping = "step_penalty"
+    assert env._reward(0.25) == -1.0
+
+
+def test_blocked_move_keeps_the_pose_and_reports_collision():
+    env = make(REACH, 0)
+    world = env.world
+    env.reset()
+    for pose in np.flatnonzero(~world.collides):
+        for action in range(world.n_actions):
+            nxt, blocked = world.move(pose, action)
+            if blocked:
+                env.pose = pose
+                td = env.reset()
+                env.pose = pose
+                td["action"] = torch.tensor(action)
+                out = env.step(td)["next"]
+                assert out["collision"].item() and out["state_index"].item() == pose
+                return
+    pytest.fail("no blocked move on the grid: the table is not in the model")
