@@ -34,10 +34,19 @@ def estimate(scores, reps: int = BOOTSTRAP_REPS, seed: int = BOOTSTRAP_SEED) -> 
     With one task the stratified bootstrap resamples runs; rliable takes (runs x tasks) matrices.
     """
     scores = np.asarray(scores, dtype=np.float64).reshape(-1, 1)
-    point, interval = rly.get_interval_estimates(
-        {"runs": scores},
-        lambda x: np.array([rly_metrics.aggregate_iqm(x), rly_metrics.aggregate_mean(x)]),
-        reps=reps, random_state=np.random.RandomState(seed))
+
+    def aggregates(x):
+        return np.array([rly_metrics.aggregate_iqm(x), rly_metrics.aggregate_mean(x)])
+
+    # rliable draws its resampling indices from NumPy's global RNG (StratifiedBootstrap.update_indices
+    # calls np.random.choice; its random_state argument does not reach them), so the global RNG is
+    # seeded here and put back afterwards.
+    saved = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        point, interval = rly.get_interval_estimates({"runs": scores}, aggregates, reps=reps)
+    finally:
+        np.random.set_state(saved)
     (iqm, mean), ci = point["runs"], interval["runs"]
     return Estimate(len(scores), float(iqm), float(mean), (float(ci[0, 0]), float(ci[1, 0])),
                     (float(ci[0, 1]), float(ci[1, 1])))

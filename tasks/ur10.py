@@ -362,17 +362,20 @@ class UR10GridEnv(EnvBase):
         self.t += 1
         distance = self._distance()
         reward = self._reward(distance)
-        self.last_distance = distance
+        self.last_distance = self._distance()  # to the next objective once a stage is done
         return self._observe(reward=reward, collision=collision)
 
     def _reward(self, distance: float) -> float:
         """Eq. (4-1): a stage reward inside the catch radius, a penalty beyond `far_distance`, else
         the shaping term chosen in the config (see conf/task/ur10/reach.yaml for why)."""
+        # `progress` pays the distance closed (in catch radii, x0.1) on every step, the catching one
+        # included, so that over a stage it sums to the start distance whatever the path: the
+        # shaping then never prefers a longer path, and the 0.1 step cost prefers the shortest.
+        progress = (self.last_distance - distance) / self.catch_radius * 0.1 - 0.1 \
+            if self.shaping == "progress" else 0.0
         if distance < self.catch_radius:
-            reward = self.stage_rewards[self.stage]
+            reward = self.stage_rewards[self.stage] + progress
             self.stage += 1                      # attach the ball / release it at the goal
-            if self.stage < self.stages:
-                self.last_distance = self._distance()
             return reward
         far = self.far_penalty if distance > self.far else 0.0
         if self.shaping == "inverse_distance":   # eq. (4-1) as printed
@@ -380,10 +383,9 @@ class UR10GridEnv(EnvBase):
         if self.shaping == "step_penalty":       # Algorithm 4: -1 for every unfinished step
             return -1.0
         if self.shaping == "progress":
-            # Distance closed, in catch radii x 0.1, minus 0.1 a step; it telescopes, so no loop of
-            # moves pays, and the far penalty is added on top rather than replacing it (replacing
-            # it would pay for leaving and re-entering the 1 m ball).
-            return (self.last_distance - distance) / self.catch_radius * 0.1 - 0.1 + far
+            # The far penalty is added to the shaping rather than replacing it: replacing it would
+            # pay for leaving the 1 m ball and coming back.
+            return progress + far
         raise ValueError(f"unknown reward shaping {self.shaping!r}")
 
     def _observe(self, reward, collision):

@@ -4,7 +4,8 @@ import pytest
 from tests.conftest import run_cli
 
 CASES = {
-    "task=nope": "unknown task 'nope'; valid: ur10/pick_place, ur10/reach",
+    "task=nope": "unknown task 'nope'; valid: ur10/pick_place, ur10/pick_place_fixed, ur10/reach, "
+                 "ur10/reach_fixed",
     "algo=nope": "unknown algo 'nope'; valid: dqn, qlearning, random",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",

@@ -108,7 +108,8 @@ def test_reward_follows_eq_4_1():
     catch = np.flatnonzero(env.world.catch_states(env.ball, env.catch_radius))[0]
     env.last_distance = 0.3
     env.pose = catch
-    assert env._reward(env._distance()) == REACH.reward.reach_reward
+    d = env._distance()
+    assert env._reward(d) == pytest.approx(REACH.reward.reach_reward + (0.3 - d) / 0.02 * 0.1 - 0.1)
     env.stage = 0
     assert env._reward(1.5) == pytest.approx((0.3 - 1.5) / 0.02 * 0.1 - 0.1 + REACH.reward.far_penalty)
     env.shaping = "inverse_distance"

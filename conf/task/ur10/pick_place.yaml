@@ -1,7 +1,7 @@
 # UR10 pick-and-place (thesis §4.6): reach the ball, attach it within the catch radius (magnet on),
 # carry it to the goal, release within the same radius (magnet off). Two reaches in sequence.
 defaults:
-  - ur10/reach@_here_
+  - /task/ur10/reach@_here_
   - _self_
 name: pick_place
 stages: 2

@@ -45,5 +45,5 @@ metric_goals: {steps_to_target: min, optimal_steps: min, success_rate: max, retu
 final_metric: steps_to_target
 budgets:                     # env steps; measured speeds are in the README / issue notes
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 3, train_log_every: 100}
-  cpu: {total_steps: 20000, eval_every: 1000, eval_episodes: 20, train_log_every: 250}
+  cpu: {total_steps: 30000, eval_every: 1500, eval_episodes: 20, train_log_every: 250}
   paper: {total_steps: 50000, eval_every: 1000, eval_episodes: 20, train_log_every: 250}

@@ -1,0 +1,126 @@
+"""Statistics against hand-computed values; leaderboard, tables and plots from a fixture of records."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from bench import leaderboard, plots, reproduce
+from bench.reference import verdict
+from bench.stats import estimate
+
+
+def test_iqm_and_mean_match_hand_computed_values():
+    est = estimate([1.0, 2.0, 3.0, 4.0, 100.0])
+    assert est.n == 5
+    assert est.iqm == pytest.approx(3.0)     # 25% trimmed from each end of 5 runs: mean of 2,3,4
+    assert est.mean == pytest.approx(22.0)
+    est = estimate([1, 2, 3, 4, 5, 6, 7, 8])
+    assert est.iqm == pytest.approx(4.5)     # mean of 3,4,5,6
+
+
+def test_ci_of_identical_runs_is_a_point():
+    est = estimate([3.0] * 5)
+    assert est.iqm_ci == (3.0, 3.0) and est.mean_ci == (3.0, 3.0)
+
+
+def test_mean_ci_matches_the_normal_approximation():
+    scores = np.array([0.0, 1.0] * 100)     # mean 0.5, standard error 0.5 / sqrt(200)
+    est = estimate(scores, reps=4000)
+    half_width = 1.96 * 0.5 / np.sqrt(200)
+    assert est.mean_ci[0] == pytest.approx(0.5 - half_width, abs=0.01)
+    assert est.mean_ci[1] == pytest.approx(0.5 + half_width, abs=0.01)
+    assert est.iqm_ci[0] <= est.iqm <= est.iqm_ci[1]
+
+
+def test_bootstrap_is_reproducible():
+    assert estimate([1, 5, 2, 8, 3]) == estimate([1, 5, 2, 8, 3])
+
+
+def test_verdicts():
+    assert verdict("min", 3.0, (2.5, 3.5)) == "reproduced"
+    assert verdict("min", 3.0, (1.0, 2.0)) == "better"
+    assert verdict("min", 3.0, (4.0, 5.0)) == "worse"
+    assert verdict("max", 0.9, (0.95, 1.0)) == "better"
+    assert verdict("max", 0.9, (0.1, 0.2)) == "worse"
+    assert verdict("max", None, (0.1, 0.2)) == "no_reference"
+
+
+def _write_run(root: Path, task, algo, seed, steps_to_target, status="completed"):
+    run = root / "ur10_tab4_5" / task / algo / f"seed_{seed}"
+    run.mkdir(parents=True)
+    curve = [50.0, 20.0, steps_to_target]
+    pd.DataFrame({"frames": [0, 100, 200], "env_steps": [0, 100, 200], "updates": [0, 50, 150],
+                  "episodes": [0, 4, 9], "wall_s": [0, 1, 2], "return_mean": [-5, 0, 5],
+                  "return_std": [0, 1, 1], "success_rate": [0, 0.5, 1.0], "ep_len_mean": [50, 20, 3],
+                  "n_episodes": [20] * 3, "steps_to_target": curve,
+                  "optimal_steps": [3.0] * 3}).to_csv(run / "eval.csv", index=False)
+    final = {"env_steps": 200, "episodes": 9, "success_rate": 1.0, "return_mean": 5.0,
+             "steps_to_target": steps_to_target, "optimal_steps": 3.0}
+    summary = {"status": status, "task": task, "algo": algo, "seed": seed, "budget": "cpu",
+               "experiment": "ur10_tab4_5", "final_metric": "steps_to_target",
+               "final_metrics": final if status == "completed" else {},
+               "metric_goals": {"steps_to_target": "min", "optimal_steps": "min",
+                                "success_rate": "max", "return_mean": "max"},
+               "env_steps": 200, "wall_s": 2.0}
+    if status != "completed":
+        summary["error"] = "RuntimeError: boom"
+    (run / "summary.json").write_text(json.dumps(summary))
+
+
+@pytest.fixture
+def records(tmp_path):
+    root = tmp_path / "records"
+    for seed, value in enumerate([3.0, 3.0, 4.0, 3.0, 3.0]):
+        _write_run(root, "ur10/reach", "dqn", seed, value)
+    for seed, value in enumerate([28.0, 29.0, 30.0]):
+        _write_run(root, "ur10/reach", "random", seed, value)
+    _write_run(root, "ur10/reach", "dqn", 5, 0.0, status="failed")
+    return root
+
+
+def test_leaderboard_from_records(records, tmp_path):
+    out = tmp_path / "leaderboard.csv"
+    assert leaderboard.main(["--records", str(records), "--out", str(out)]) == 0
+    board = pd.read_csv(out)
+    for column in ("task", "algo", "metric", "n_seeds", "iqm", "mean", "ci_low", "ci_high",
+                   "env_steps", "wall_s", "paper_value", "paper_source", "verdict", "n_failed"):
+        assert column in board.columns
+    row = board[(board.algo == "dqn") & (board.metric == "steps_to_target")].iloc[0]
+    assert row.n_seeds == 5 and row.n_failed == 1
+    assert row.iqm == pytest.approx(3.0) and row["mean"] == pytest.approx(3.2)
+    assert row.paper_value == 3.0 and "Tab. 4-5" in row.paper_source
+    assert row.verdict == "reproduced"
+    floor = board[(board.algo == "random") & (board.metric == "steps_to_target")].iloc[0]
+    # with 3 runs a 25% trim removes none: the IQM is the mean
+    assert floor.paper_value == pytest.approx(32.34) and floor.iqm == pytest.approx(29.0)
+    assert floor.verdict == "better"   # fewer steps than the thesis's untrained robot
+
+
+def test_reproduction_table_from_records(records, tmp_path):
+    root = tmp_path
+    assert reproduce.main(["experiment=ur10_tab4_5", "--no-run", "--root", str(root),
+                           "--plots", str(tmp_path / "plots")]) == 0
+    table = pd.read_csv(root / "tables" / "ur10_tab4_5.csv")
+    dqn = table[(table.algo == "dqn") & (table.metric == "steps_to_target") &
+                (table.task == "ur10/reach")].iloc[0]
+    assert dqn.paper_value == 3 and dqn.n_seeds == 5 and dqn.n_failed == 1
+    assert dqn.verdict == "reproduced"
+    markdown = (root / "tables" / "ur10_tab4_5.md").read_text()
+    assert "| ur10/reach | dqn | steps_to_target | 3 (ur10_thesis Tab. 4-5 (Deep Q-Learning))" in markdown
+    assert (root / "leaderboard.csv").exists()
+
+
+def test_plots_from_records(records, tmp_path):
+    out = tmp_path / "plots"
+    assert plots.main(["--records", str(records), "--out", str(out)]) == 0
+    curves = out / "ur10_tab4_5" / "ur10_reach_curves.png"
+    bars = out / "ur10_tab4_5" / "paper_vs_ours.png"
+    for path in (curves, bars):
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and path.stat().st_size > 10_000
+
+
+def test_leaderboard_without_records_is_a_clean_error(tmp_path, capsys):
+    assert leaderboard.main(["--records", str(tmp_path / "none")]) == 2
+    assert capsys.readouterr().err.startswith("error: no records folder")
