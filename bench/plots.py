@@ -13,11 +13,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import pandas as pd
 
-from bench.reference import PROJECT_ROOT, experiment_tables, load_paper_table, paper_value  # noqa: E402
-from bench.stats import curve_estimates, estimate, load_curves, load_runs  # noqa: E402
+from bench.reference import PROJECT_ROOT, experiment_tables, load_paper_table, paper_value
+from bench.stats import curve_estimates, estimate, load_curves, load_runs
 
 
 def _slug(text: str) -> str:

@@ -5,8 +5,6 @@ paper row with our (task, algo, metric) is declared once, in the `table:` of eac
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 import pandas as pd
 from omegaconf import OmegaConf
 

@@ -64,8 +64,8 @@ def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
 
 def to_markdown(table: pd.DataFrame, name: str) -> str:
     lines = [f"# {name}: ours vs paper", "",
-             "Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable), final evaluation "
-             "of each run. Verdict: `reproduced` if the paper value lies in our CI.", "",
+             ("Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable), final evaluation "
+              "of each run. Verdict: `reproduced` if the paper value lies in our CI."), "",
              "| task | algo | metric | paper | ours IQM [95% CI] | mean | n | failed | env steps | verdict |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in table.itertuples():

@@ -9,9 +9,8 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
-from bench.config import CONF_DIR, ConfigError, validate, validate_command_line
+from bench.config import CONF_DIR, ConfigError, validate_command_line
 from bench.runner import train
-
 
 # "algo.lr=0.0001,budget=smoke" -> "algo.lr=0.0001,budget=smoke/"; nothing for a plain run.
 OmegaConf.register_new_resolver("variant", lambda dirname: f"{dirname}/" if dirname else "",

@@ -44,8 +44,9 @@ def test_a_folder_holding_another_config_is_not_resumed(tmp_path):
 
 
 def test_incompatible_algorithm_is_rejected():
-    import algos
     from torchrl.data import Bounded, Composite, Unbounded
+
+    import algos
     obs = Composite(observation=Unbounded(shape=(3,)))
     continuous = Bounded(-1, 1, shape=(2,))
     assert "state_index" in algos.module("qlearning").incompatibility(obs, continuous)

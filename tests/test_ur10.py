@@ -125,7 +125,7 @@ def test_blocked_move_keeps_the_pose_and_reports_collision():
     env.reset()
     for pose in np.flatnonzero(~world.collides):
         for action in range(world.n_actions):
-            nxt, blocked = world.move(pose, action)
+            _, blocked = world.move(pose, action)
             if blocked:
                 env.pose = pose
                 td = env.reset()

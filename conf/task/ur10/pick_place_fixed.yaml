@@ -9,5 +9,5 @@ n_eval_targets: 1
 eval_seed: ${seed}
 budgets:
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 1, train_log_every: 100}
-  cpu: {total_steps: 20000, eval_every: 1000, eval_episodes: 1, train_log_every: 250}
+  cpu: {total_steps: 40000, eval_every: 1000, eval_episodes: 1, train_log_every: 250}
   paper: {total_steps: 100000, eval_every: 2000, eval_episodes: 1, train_log_every: 250}
