@@ -20,7 +20,7 @@ install: $(STAMP)
 demo: $(STAMP)
 	MUJOCO_GL=egl $(PY) -m bench.train
 	$(PY) -m bench.leaderboard --records $(DEMO_RUNS) --out $(DEMO_RUNS)/leaderboard.csv --show ur10/reach/dqn
-	$(PY) -m bench.plots --records $(DEMO_RUNS) --out plots/demo
+	$(PY) -m bench.plots --records $(DEMO_RUNS) --out plots
 
 test: $(STAMP)
 	MUJOCO_GL=egl $(PY) -m pytest

@@ -57,7 +57,8 @@ def discrete_actions(action_spec) -> str | None:
     """None if actions are one integer from a finite set, else why not."""
     if isinstance(action_spec, Categorical) and action_spec.shape == torch.Size([]):
         return None
-    return f"it needs one discrete action, the task's action spec is {type(action_spec).__name__}" \
+    kind = "discrete" if isinstance(action_spec, Categorical) else "continuous"
+    return f"it needs one discrete action; this task's actions are {kind}, shape " \
            f"{tuple(action_spec.shape)}"
 
 

@@ -104,7 +104,11 @@ def validate_command_line(argv: list[str]) -> None:
         try:
             first = compose("config", overrides=base, return_hydra_config=True)
         except (HydraException, OmegaConfBaseException) as error:
-            raise ConfigError(str(error).splitlines()[0]) from None
+            message = str(error).splitlines()[0]
+            for plugin, extra in (("submitit", "slurm"), ("ray", "ray")):
+                if f"hydra/launcher/{plugin}" in message:
+                    message += f" (install it with: pip install -e '.[{extra}]')"
+            raise ConfigError(message) from None
         for key, value in (first.hydra.sweeper.get("params") or {}).items():
             if key not in axes:  # the experiment's own sweep, unless the command line overrides it
                 axes[key] = _sweep_values(parser.parse_override(f"{key}={value}"))

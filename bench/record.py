@@ -81,6 +81,7 @@ class RunRecord:
         self.dir = Path(run_dir)
         self.eval_rows: list[dict] = []
         self.train_rows: list[dict] = []
+        self.commit = git_commit()  # the code that runs, read at the start, not when it ends
 
     # ---------------------------------------------------------------------------- reading
     @property
@@ -111,5 +112,5 @@ class RunRecord:
         self.eval_rows, self.train_rows = list(checkpoint["eval_rows"]), list(checkpoint["train_rows"])
 
     def write_summary(self, **fields) -> None:
-        summary = {**fields, "versions": stack_versions(), "git_commit": git_commit()}
+        summary = {**fields, "versions": stack_versions(), "git_commit": self.commit}
         atomic_write(self.dir / "summary.json", json.dumps(summary, indent=2, default=float) + "\n")

@@ -9,7 +9,8 @@ the arm touches the table or pedestal is blocked, as the URDF's collision did in
 
 Every grid pose is evaluated once with MuJoCo (forward kinematics and contacts) when the task is
 built, so stepping is a table lookup: the MDP is exactly the grid, and learners are not slowed by
-the simulator.
+the simulator. `control: continuous` keeps the arm, targets and reward but moves all four joints by
+small continuous deltas, with MuJoCo kinematics and contacts at every step.
 """
 from __future__ import annotations
 
@@ -175,30 +176,39 @@ class GridWorld:
         return dist.reshape(-1)
 
 
+class ArmModel:
+    """The MuJoCo scene: set the four moving joints, read the tool tip, test arm-table contact."""
+
+    def __init__(self, geometry: dict, held: tuple):
+        self.xml = build_mjcf(geometry)
+        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.data = mujoco.MjData(self.model)
+        self.held = list(held)
+        self.ee_site = self.model.site("ee").id
+        self.arm_geoms = {self.model.geom(f"{n}_{part}").id for n in JOINT_NAMES
+                          for part in ("link", "offset") if _has_geom(self.model, f"{n}_{part}")}
+        self.arm_geoms.add(self.model.geom("tool_magnet").id)
+        self.obstacles = {self.model.geom("table").id, self.model.geom("pedestal").id}
+
+    def pose(self, angles) -> tuple[np.ndarray, bool]:
+        """Tool-tip position and whether the arm touches the table or pedestal at these angles."""
+        self.data.qpos[:] = list(angles) + self.held
+        mujoco.mj_forward(self.model, self.data)
+        touches = any({c.geom1, c.geom2} & self.arm_geoms and {c.geom1, c.geom2} & self.obstacles
+                      for c in self.data.contact[: self.data.ncon])
+        return self.data.site_xpos[self.ee_site].copy(), touches
+
+
 @functools.lru_cache(maxsize=8)
 def _grid_world(grid_key: tuple, held: tuple, geometry_key: tuple) -> GridWorld:
-    geometry = _unfreeze(geometry_key)
-    xml = build_mjcf(geometry)
-    model = mujoco.MjModel.from_xml_string(xml)
-    data = mujoco.MjData(model)
+    arm = ArmModel(_unfreeze(geometry_key), held)
     grids = tuple(np.asarray(g, dtype=np.float64) for g in grid_key)
     shape = tuple(len(g) for g in grids)
-    ee_site = model.site("ee").id
-    arm_geoms = {model.geom(f"{n}_{part}").id for n in JOINT_NAMES for part in ("link", "offset")
-                 if _has_geom(model, f"{n}_{part}")} | {model.geom("tool_magnet").id}
-    obstacles = {model.geom("table").id, model.geom("pedestal").id}
     ee = np.empty((int(np.prod(shape)), 3))
     collides = np.zeros(len(ee), dtype=bool)
     for index, coords in enumerate(np.ndindex(*shape)):
-        data.qpos[:] = [g[c] for g, c in zip(grids, coords)] + list(held)
-        mujoco.mj_forward(model, data)
-        ee[index] = data.site_xpos[ee_site]
-        for contact in data.contact[: data.ncon]:
-            pair = {contact.geom1, contact.geom2}
-            if pair & arm_geoms and pair & obstacles:
-                collides[index] = True
-                break
-    return GridWorld(grids, shape, ee, collides, xml)
+        ee[index], collides[index] = arm.pose([g[c] for g, c in zip(grids, coords)])
+    return GridWorld(grids, shape, ee, collides, arm.xml)
 
 
 def _has_geom(model, name: str) -> bool:
@@ -253,19 +263,18 @@ class TargetSampler:
         return np.array(found)
 
 
-class UR10GridEnv(EnvBase):
-    """TorchRL env: reach (`stages=1`) or pick-and-place (`stages=2`) on the UR10 joint grid.
+class UR10Env(EnvBase):
+    """TorchRL env: reach (`stages=1`) or pick-and-place (`stages=2`) with the UR10.
 
-    Observation: the 4 grid joint angles, tool-tip position, the current objective (ball, or goal
+    Observation: the 4 moving joint angles, tool-tip position, the current objective (ball, or goal
     once the ball is attached) and its offset from the tool tip, and for pick-and-place the
-    attached flag and the goal. `state_index`
-    carries the discrete pose for tabular learners.
+    attached flag and the goal. Subclasses say how an action moves the arm.
     """
 
     def __init__(self, cfg, seed: int = 0, eval_targets: bool = False):
         super().__init__(batch_size=torch.Size([]))
         self.cfg = cfg
-        self.world = grid_world(cfg)
+        self.world = grid_world(cfg)  # targets are those the thesis's grid can catch
         self.sampler = TargetSampler(self.world, cfg)
         self.stages = int(cfg["stages"])
         self.max_steps = int(cfg["max_episode_steps"])
@@ -289,20 +298,38 @@ class UR10GridEnv(EnvBase):
         self._make_specs()
         self._set_seed(seed)
 
+    # ------------------------------------------------------------- what subclasses provide
+    def _arm_specs(self) -> dict:
+        return {}
+
+    def _arm_observation(self) -> dict:
+        return {}
+
+    def _arm_reset(self) -> None:
+        raise NotImplementedError
+
+    def _arm_move(self, action) -> bool:
+        """Apply the action; True if it was blocked by the table or pedestal."""
+        raise NotImplementedError
+
+    def _ee(self) -> np.ndarray:
+        raise NotImplementedError
+
+    def _angles(self) -> np.ndarray:
+        raise NotImplementedError
+
     # ----------------------------------------------------------------------------------- specs
     def _make_specs(self):
         obs_dim = 4 + 3 + 3 + 3 + (4 if self.stages == 2 else 0)
         self.observation_spec = Composite(
             observation=Unbounded(shape=(obs_dim,), dtype=torch.float32),
-            state_index=Categorical(self.world.n_states * self.stages, shape=(), dtype=torch.int64),
             success=Categorical(2, shape=(1,), dtype=torch.bool),
             collision=Categorical(2, shape=(1,), dtype=torch.bool),
             ee_distance=Unbounded(shape=(1,), dtype=torch.float32),
             stages_done=Bounded(0, self.stages, shape=(1,), dtype=torch.int64),
             **{self.metric_names[0]: Unbounded(shape=(1,), dtype=torch.float32)},
-            optimal_steps=Unbounded(shape=(1,), dtype=torch.float32),
+            **self._arm_specs(),
         )
-        self.action_spec = Categorical(self.world.n_actions, shape=(), dtype=torch.int64)
         self.reward_spec = Unbounded(shape=(1,), dtype=torch.float32)
         self.done_spec = Composite(
             done=Categorical(2, shape=(1,), dtype=torch.bool),
@@ -311,9 +338,9 @@ class UR10GridEnv(EnvBase):
         )
 
     @property
-    def metric_names(self) -> tuple[str, str]:
+    def metric_names(self) -> tuple[str, ...]:
         """Per-step keys whose value at an episode's last step is the episode's metric."""
-        return ("steps_to_target" if self.stages == 1 else "steps_to_complete", "optimal_steps")
+        return ("steps_to_target" if self.stages == 1 else "steps_to_complete",)
 
     # ------------------------------------------------------------------------------ dynamics
     def _draw_episodes(self, rng, n):
@@ -332,33 +359,22 @@ class UR10GridEnv(EnvBase):
     def _objective(self):
         return self.ball if self.stage == 0 or self.stages == 1 else self.goal
 
-    def _optimal_steps(self) -> float:
-        to_ball = self.world.steps_to_set(self.world.catch_states(self.ball, self.catch_radius))
-        if self.stages == 1:
-            return float(to_ball[self.pose])
-        # Pick then place: the best catching pose c minimises steps(start -> c) + steps(c -> goal).
-        to_goal = self.world.steps_to_set(self.world.catch_states(self.goal, self.catch_radius))
-        catch = self.world.catch_states(self.ball, self.catch_radius)
-        from_start = self.world.steps_to_set(np.eye(1, self.world.n_states, self.pose, dtype=bool)[0])
-        return float(np.min(np.where(catch, from_start + to_goal, np.inf)))
-
     def _reset(self, tensordict=None, **kwargs):
         if self.eval_set is not None:
             self.ball, self.goal = self.eval_set[self._eval_cursor % len(self.eval_set)]
             self._eval_cursor += 1
         else:
             self.ball, self.goal = self._draw_episodes(self.rng, 1)[0]
-        self.pose, self.stage, self.t = self.start_index, 0, 0
-        self.optimal = self._optimal_steps()
+        self.stage, self.t = 0, 0
+        self._arm_reset()
         self.last_distance = self._distance()
         return self._observe(reward=None, collision=False)
 
     def _distance(self) -> float:
-        return float(np.linalg.norm(self.world.ee[self.pose] - self._objective()))
+        return float(np.linalg.norm(self._ee() - self._objective()))
 
     def _step(self, tensordict):
-        action = int(tensordict["action"])
-        self.pose, collision = self.world.move(self.pose, action)
+        collision = self._arm_move(tensordict["action"])
         self.t += 1
         distance = self._distance()
         reward = self._reward(distance)
@@ -389,8 +405,8 @@ class UR10GridEnv(EnvBase):
         raise ValueError(f"unknown reward shaping {self.shaping!r}")
 
     def _observe(self, reward, collision):
-        ee, objective = self.world.ee[self.pose], self._objective()
-        parts = [self.world.angles(self.pose), ee, objective, objective - ee]
+        ee, objective = self._ee(), self._objective()
+        parts = [self._angles(), ee, objective, objective - ee]
         if self.stages == 2:
             parts += [[float(self.stage > 0)], self.goal]
         success = self.stage >= self.stages
@@ -399,41 +415,143 @@ class UR10GridEnv(EnvBase):
         steps = float(self.t) if success or not truncated else float(self.max_steps)
         out = TensorDict({
             "observation": torch.as_tensor(np.concatenate(parts), dtype=torch.float32),
-            # The tabular state: the pose, and for pick-and-place whether the ball is attached.
-            "state_index": torch.tensor(self.pose + self.world.n_states * min(self.stage, self.stages - 1),
-                                        dtype=torch.int64),
             "success": torch.tensor([success]),
             "collision": torch.tensor([bool(collision)]),
             "ee_distance": torch.tensor([self._distance() if not success else 0.0],
                                         dtype=torch.float32),
             "stages_done": torch.tensor([min(self.stage, self.stages)], dtype=torch.int64),
             self.metric_names[0]: torch.tensor([steps], dtype=torch.float32),
-            "optimal_steps": torch.tensor([self.optimal], dtype=torch.float32),
             "done": torch.tensor([success or truncated]),
             "terminated": torch.tensor([success]),
             "truncated": torch.tensor([truncated]),
+            **self._arm_observation(),
         }, batch_size=[])
         if reward is not None:
             out["reward"] = torch.tensor([reward], dtype=torch.float32)
         return out
 
     # ---------------------------------------------------------------------- resume support
+    _STATE = ("stage", "t", "ball", "goal", "last_distance")
+    _ARM_STATE: tuple[str, ...] = ()
+
     def get_state(self) -> dict:
-        return {"rng": self.rng.bit_generator.state, "pose": self.pose, "stage": self.stage,
-                "t": self.t, "ball": self.ball, "goal": self.goal, "optimal": self.optimal,
-                "last_distance": self.last_distance, "eval_cursor": self._eval_cursor}
+        return {"rng": self.rng.bit_generator.state, "eval_cursor": self._eval_cursor,
+                **{key: getattr(self, key) for key in self._STATE + self._ARM_STATE}}
 
     def set_state(self, state: dict) -> None:
         self.rng.bit_generator.state = state["rng"]
-        for key in ("pose", "stage", "t", "ball", "goal", "optimal", "last_distance"):
-            setattr(self, key, state[key])
         self._eval_cursor = state["eval_cursor"]
+        for key in self._STATE + self._ARM_STATE:
+            setattr(self, key, state[key])
+
+
+class UR10GridEnv(UR10Env):
+    """The thesis's MDP: an action sets one joint to one of its grid angles (41 actions).
+
+    `state_index` carries the discrete pose (and, for pick-and-place, whether the ball is attached)
+    for tabular learners; `optimal_steps` is the fewest actions that complete the episode.
+    """
+
+    _ARM_STATE = ("pose", "optimal")
+
+    @property
+    def metric_names(self) -> tuple[str, ...]:
+        return super().metric_names + ("optimal_steps",)
+
+    def _arm_specs(self):
+        self.action_spec = Categorical(self.world.n_actions, shape=(), dtype=torch.int64)
+        return {"state_index": Categorical(self.world.n_states * self.stages, shape=(),
+                                           dtype=torch.int64),
+                "optimal_steps": Unbounded(shape=(1,), dtype=torch.float32)}
+
+    def _arm_observation(self):
+        attached = min(self.stage, self.stages - 1)
+        return {"state_index": torch.tensor(self.pose + self.world.n_states * attached,
+                                            dtype=torch.int64),
+                "optimal_steps": torch.tensor([self.optimal], dtype=torch.float32)}
+
+    def _arm_reset(self):
+        self.pose = self.start_index
+        self.optimal = self._optimal_steps()
+
+    def _arm_move(self, action) -> bool:
+        self.pose, blocked = self.world.move(self.pose, int(action))
+        return blocked
+
+    def _ee(self):
+        return self.world.ee[self.pose]
+
+    def _angles(self):
+        return self.world.angles(self.pose)
+
+    def _optimal_steps(self) -> float:
+        to_ball = self.world.steps_to_set(self.world.catch_states(self.ball, self.catch_radius))
+        if self.stages == 1:
+            return float(to_ball[self.pose])
+        # Pick then place: the best catching pose c minimises steps(start -> c) + steps(c -> goal).
+        to_goal = self.world.steps_to_set(self.world.catch_states(self.goal, self.catch_radius))
+        catch = self.world.catch_states(self.ball, self.catch_radius)
+        from_start = self.world.steps_to_set(np.eye(1, self.world.n_states, self.pose, dtype=bool)[0])
+        return float(np.min(np.where(catch, from_start + to_goal, np.inf)))
+
+
+class UR10ContinuousEnv(UR10Env):
+    """The same arm, targets and reward under continuous control, for SAC/PPO-style learners.
+
+    An action in [-1, 1]^4 moves the four joints by up to `max_joint_step` rad each, within the
+    grid's joint ranges; a move into contact with the table or pedestal is refused. Forward
+    kinematics and contacts come from MuJoCo at every step.
+    """
+
+    _ARM_STATE = ("q",)
+
+    def __init__(self, cfg, seed: int = 0, eval_targets: bool = False):
+        self.arm = ArmModel(cfg["geometry"], tuple(cfg["held_joints"].values()))
+        grids = [np.asarray(g, dtype=np.float64) for g in cfg["joint_grid"].values()]
+        self.q_low = np.array([g.min() for g in grids])
+        self.q_high = np.array([g.max() for g in grids])
+        self.max_joint_step = float(cfg["max_joint_step"])
+        super().__init__(cfg, seed, eval_targets)
+
+    def _arm_specs(self):
+        self.action_spec = Bounded(-1.0, 1.0, shape=(4,), dtype=torch.float32)
+        return {}
+
+    def _arm_reset(self):
+        self.q = self.world.angles(self.start_index).astype(np.float64)
+        self.ee_now, _ = self.arm.pose(self.q)
+
+    def _arm_move(self, action) -> bool:
+        step = np.clip(np.asarray(action, dtype=np.float64), -1.0, 1.0) * self.max_joint_step
+        q = np.clip(self.q + step, self.q_low, self.q_high)
+        ee, touches = self.arm.pose(q)
+        if not touches:
+            self.q, self.ee_now = q, ee
+        return touches
+
+    def _ee(self):
+        return self.ee_now
+
+    def _angles(self):
+        return self.q
+
+    def set_state(self, state: dict) -> None:
+        super().set_state(state)
+        self.ee_now, _ = self.arm.pose(self.q)
 
 
 OBS_MODES = ("state",)
+CONTROLS = {"grid": UR10GridEnv, "continuous": UR10ContinuousEnv}
 
 
-def make(cfg, seed: int, evaluation: bool = False) -> UR10GridEnv:
+def check(cfg) -> None:
+    from tasks import TaskConfigError
+    if cfg["control"] not in CONTROLS:
+        raise TaskConfigError(f"task ur10/{cfg['name']} has no control {cfg['control']!r}; "
+                              f"valid: {', '.join(CONTROLS)}")
+
+
+def make(cfg, seed: int, evaluation: bool = False) -> UR10Env:
     if isinstance(cfg, DictConfig):
         cfg = OmegaConf.to_container(cfg, resolve=True)
-    return UR10GridEnv(cfg, seed=seed, eval_targets=evaluation)
+    return CONTROLS[cfg["control"]](cfg, seed=seed, eval_targets=evaluation)

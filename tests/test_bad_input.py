@@ -5,13 +5,28 @@ from tests.conftest import run_cli
 
 CASES = {
     "task=nope": "unknown task 'nope'; valid: ur10/pick_place, ur10/pick_place_fixed, ur10/reach, "
-                 "ur10/reach_fixed",
+                 "ur10/reach_continuous, ur10/reach_fixed",
     "algo=nope": "unknown algo 'nope'; valid: dqn, qlearning, random",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
     "task.obs=pixels": "task ur10/reach has no obs mode 'pixels'; valid: state",
+    "task.control=joystick": "task ur10/reach has no control 'joystick'; valid: grid, continuous",
 }
+
+
+@pytest.mark.parametrize("algo,reason", [
+    ("qlearning", "a Q-table needs a discrete state (`state_index`), which the task does not provide"),
+    ("dqn", "it needs one discrete action; this task's actions are continuous, shape (4,)")])
+def test_algorithm_that_cannot_act_in_the_task(tmp_path, algo, reason):
+    run_dir = tmp_path / "run"
+    result = run_cli("bench.train", "task=ur10/reach_continuous", f"algo={algo}",
+                     f"hydra.run.dir={run_dir}")
+    assert result.returncode == 2
+    assert result.stderr.strip().splitlines() == [
+        f"error: algo={algo} cannot run task=ur10/reach_continuous: {reason}; "
+        "valid algos for this task: random"]
+    assert not run_dir.exists()
 
 
 @pytest.mark.parametrize("override", list(CASES))
@@ -50,5 +65,5 @@ def test_incompatible_algorithm_is_rejected():
     obs = Composite(observation=Unbounded(shape=(3,)))
     continuous = Bounded(-1, 1, shape=(2,))
     assert "state_index" in algos.module("qlearning").incompatibility(obs, continuous)
-    assert "discrete action" in algos.module("dqn").incompatibility(obs, continuous)
+    assert "one discrete action" in algos.module("dqn").incompatibility(obs, continuous)
     assert algos.module("random").incompatibility(obs, continuous) is None

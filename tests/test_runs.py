@@ -14,7 +14,10 @@ from bench.config import options
 from bench.record import EVAL_COLUMNS
 from tests.conftest import ROOT, run_cli
 
-PAIRS = [(task, algo) for task in options("task") for algo in options("algo")]
+# Q-tables and DQN need discrete actions (test_bad_input checks that they are refused there).
+CANNOT_ACT = {("ur10/reach_continuous", "qlearning"), ("ur10/reach_continuous", "dqn")}
+PAIRS = [(task, algo) for task in options("task") for algo in options("algo")
+         if (task, algo) not in CANNOT_ACT]
 
 
 def train(run_dir: Path, *overrides, timeout=600):

@@ -135,3 +135,31 @@ def test_blocked_move_keeps_the_pose_and_reports_collision():
                 assert out["collision"].item() and out["state_index"].item() == pose
                 return
     pytest.fail("no blocked move on the grid: the table is not in the model")
+
+
+CONTINUOUS = compose_cfg("task=ur10/reach_continuous").task
+
+
+def test_continuous_control_moves_by_bounded_deltas_and_refuses_contact():
+    env = make(CONTINUOUS, 0)
+    check_env_specs(env)
+    td = env.reset()
+    q0 = env.q.copy()
+    td["action"] = torch.tensor([1.0, -1.0, 0.5, 0.0])
+    out = env.step(td)["next"]
+    if not out["collision"].item():
+        np.testing.assert_allclose(env.q - q0, np.clip(q0 + [0.1, -0.1, 0.05, 0.0], env.q_low,
+                                                       env.q_high) - q0, atol=1e-9)
+        held = [CONTINUOUS.held_joints.wrist_2, CONTINUOUS.held_joints.wrist_3]
+        expected = np.array([0, 0, CONTINUOUS.geometry.base_height]) + \
+            dh_forward(list(env.q) + held, tool_length=CONTINUOUS.geometry.tool_length)
+        np.testing.assert_allclose(env.ee_now, expected, atol=1e-6)
+    # drive the shoulder down into the table: the move that would touch it is refused
+    refused = False
+    for _ in range(60):
+        td = out.clone()
+        td["action"] = torch.tensor([0.0, 1.0, 1.0, 0.0])
+        out = env.step(td)["next"]
+        refused |= out["collision"].item()
+        assert not env.arm.pose(env.q)[1]   # the arm never rests in contact
+    assert refused

@@ -4,6 +4,8 @@ name: reach
 stages: 1                    # 1 = reach the ball; 2 = pick-and-place (see pick_place.yaml)
 goal_separation: 0.25        # pick-and-place only
 obs: state                   # supported: state (joint angles + tool tip + target; plus state_index)
+control: grid                # grid: the thesis's 41 set-one-joint actions; continuous: joint deltas in [-1, 1]^4
+max_joint_step: 0.1          # continuous control only: rad per step at |action| = 1
 train_targets: sampled       # sampled: a new reachable target each episode; eval_set: train on the held-out set
 max_episode_steps: 50        # the thesis's untrained-robot plots (Fig. 4-8, 4-13) top out near 50 steps
 n_eval_targets: 20           # the fixed held-out target set ...
