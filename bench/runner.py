@@ -9,6 +9,7 @@ import logging
 import math
 import random
 import signal
+import threading
 import time
 import traceback
 from dataclasses import asdict, dataclass
@@ -90,7 +91,12 @@ class _StopFlag:
         self.requested = False
 
     def __enter__(self):
-        self._previous = {sig: signal.signal(sig, self._handle) for sig in (signal.SIGTERM, signal.SIGINT)}
+        # Signal handlers can only be set from the main thread (a threaded launcher runs jobs
+        # elsewhere; there the default handlers stay, and the last checkpoint is the resume point).
+        self._previous = {}
+        if threading.current_thread() is threading.main_thread():
+            self._previous = {sig: signal.signal(sig, self._handle)
+                              for sig in (signal.SIGTERM, signal.SIGINT)}
         return self
 
     def _handle(self, signum, frame):

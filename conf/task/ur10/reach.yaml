@@ -45,7 +45,9 @@ reward:                      # eq. (4-1)
 metrics: [steps_to_target, optimal_steps]   # eval.csv columns, read at each episode's last step
 metric_goals: {steps_to_target: min, optimal_steps: min, success_rate: max, return_mean: max}
 final_metric: steps_to_target
-budgets:                     # env steps; measured speeds are in the README / issue notes
+# Env steps. The thesis counts episodes (Q-learning 1000, DQN 100-200 on reach, 500 on pick-and-place);
+# `paper` is their upper bound at the 50-step cap (1000 x 50). Every algorithm gets the same steps.
+budgets:
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 3, train_log_every: 100}
   cpu: {total_steps: 30000, eval_every: 1500, eval_episodes: 20, train_log_every: 250}
   paper: {total_steps: 50000, eval_every: 1000, eval_episodes: 20, train_log_every: 250}
