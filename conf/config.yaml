@@ -5,10 +5,10 @@ defaults:
   - algo: dqn
   - budget: cpu
   - logger: csv
-  - experiment: null
+  - _self_
+  - experiment: null   # after _self_, so that an experiment's values win over the ones below
   - override hydra/job_logging: console
   - override hydra/hydra_logging: none
-  - _self_
 
 name: demo        # the experiment a run belongs to; experiment configs set it
 seed: 0

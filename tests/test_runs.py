@@ -149,3 +149,11 @@ def test_single_failed_run_exits_nonzero_with_one_line(tmp_path):
     assert result.returncode == 1
     assert "Traceback" not in result.stdout + result.stderr
     assert json.loads((tmp_path / "run" / "summary.json").read_text())["status"] == "failed"
+
+
+def test_an_experiment_names_its_runs_and_sets_its_budget():
+    from tests.conftest import compose_cfg
+    cfg = compose_cfg("experiment=ur10_tab4_5")
+    assert cfg.name == "ur10_tab4_5" and cfg.budget.name == "cpu"
+    assert compose_cfg("experiment=ur10_tab4_5", "budget=smoke").budget.name == "smoke"
+    assert compose_cfg().name == "demo"
