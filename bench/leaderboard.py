@@ -33,7 +33,10 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
         goals = done.metric_goals.iloc[0]
         metrics = [m for m in finals.columns if m not in COUNTER_KEYS and m != "wall_s"]
         for metric in metrics:
-            est = estimate(finals[metric].to_numpy())
+            values = finals[metric].dropna().to_numpy()
+            if not len(values):  # e.g. success_rate of a task without a success notion
+                continue
+            est = estimate(values)
             goal = goals.get(metric, "max")
             value, source = paper_value(refs.get((task, algo, metric)), table)
             rows.append({

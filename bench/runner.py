@@ -74,7 +74,8 @@ def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int)
         last = trajectory[-1]["next"]
         returns.append(float(trajectory["next", "reward"].sum()))
         lengths.append(trajectory.shape[0])
-        successes.append(float(last["success"].any()))
+        # Tasks without a success notion (DMC) report NaN, never a made-up 0.
+        successes.append(float(last["success"].any()) if "success" in last.keys() else float("nan"))
         for key in metric_keys:
             metrics[key].append(float(last[key].float().mean()))
     row = {"return_mean": float(np.mean(returns)), "return_std": float(np.std(returns)),

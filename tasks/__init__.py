@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import importlib
 
-FAMILIES = {"ur10": "tasks.ur10"}
+FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc"}
 
 
 class TaskConfigError(ValueError):

@@ -1,11 +1,11 @@
 """Bad input: one clear line naming the valid choices, exit code 2, no traceback, no run folder."""
 import pytest
 
+from bench.config import options
 from tests.conftest import run_cli
 
 CASES = {
-    "task=nope": "unknown task 'nope'; valid: ur10/pick_place, ur10/pick_place_fixed, ur10/reach, "
-                 "ur10/reach_continuous, ur10/reach_fixed",
+    "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
     "algo=nope": "unknown algo 'nope'; valid: dqn, qlearning, random",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",

@@ -10,14 +10,24 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from bench.config import options
+from bench.config import ConfigError, options, validate
 from bench.record import EVAL_COLUMNS
-from tests.conftest import ROOT, run_cli
+from tests.conftest import ROOT, compose_cfg, run_cli
 
-# Q-tables and DQN need discrete actions (test_bad_input checks that they are refused there).
-CANNOT_ACT = {("ur10/reach_continuous", "qlearning"), ("ur10/reach_continuous", "dqn")}
-PAIRS = [(task, algo) for task in options("task") for algo in options("algo")
-         if (task, algo) not in CANNOT_ACT]
+
+
+def _can_act(task: str, algo: str) -> bool:
+    """Pairs the suite refuses (Q-tables or DQN on continuous actions) are tested in test_bad_input."""
+    try:
+        validate(compose_cfg(f"task={task}", f"algo={algo}"))
+        return True
+    except ConfigError:
+        return False
+
+
+SMOKE_TASKS = [t for t in options("task") if t != "dmc/base"] + ["dmc/cartpole_swingup task.obs=fixed"]
+PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
+         if _can_act(task.split()[0], algo)]
 
 
 def train(run_dir: Path, *overrides, timeout=600):
@@ -27,11 +37,12 @@ def train(run_dir: Path, *overrides, timeout=600):
 
 @pytest.mark.parametrize("task,algo", PAIRS)
 def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
-    result = train(tmp_path / "run", f"task={task}", f"algo={algo}", "budget=smoke")
+    task, *extra = task.split()
+    result = train(tmp_path / "run", f"task={task}", f"algo={algo}", "budget=smoke", *extra)
     assert result.returncode == 0, result.stderr[-2000:]
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["status"] == "completed"
-    assert summary["env_steps"] == 300
+    assert summary["env_steps"] == compose_cfg(f"task={task}", "budget=smoke").budget.total_steps
     assert summary["final_metric"] in summary["final_metrics"]
     assert result.stdout.strip().splitlines()[-1].startswith(f"completed: {task} {algo} seed=0")
 

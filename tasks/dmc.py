@@ -1,0 +1,100 @@
+"""DeepMind Control Suite tasks by name (`dmc/<domain>_<task>`), from state or from pixels.
+
+Pixels follow DrQ-v2: 84x84 from camera 0 (2 for quadruped), 3 stacked frames, action repeat 2,
+each a config value. Frames stay uint8 channels-first; learners scale them.
+"""
+from __future__ import annotations
+
+import os
+
+import dm_env
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering through Mesa; set before dm_control
+
+from dm_control import suite  # noqa: E402
+from dm_control.suite.wrappers import pixels  # noqa: E402
+from omegaconf import DictConfig, OmegaConf  # noqa: E402
+from torchrl.envs import CatFrames, CatTensors, DoubleToFloat, PermuteTransform, TransformedEnv  # noqa: E402
+from torchrl.envs.libs.dm_control import DMControlWrapper  # noqa: E402
+
+from tasks import TaskConfigError, render  # noqa: E402
+
+OBS_MODES = ("state", "fixed")
+
+
+class ActionRepeat(dm_env.Environment):
+    """Repeat each action, summing rewards, below the pixel wrapper: one frame is rendered per
+    agent step, not one per simulator step (TorchRL's frame_skip sits above the renderer)."""
+
+    def __init__(self, env, repeat: int):
+        self._env, self._repeat = env, repeat
+
+    def step(self, action):
+        reward, discount = 0.0, 1.0
+        for _ in range(self._repeat):
+            time_step = self._env.step(action)
+            reward += (time_step.reward or 0.0) * discount
+            discount *= time_step.discount
+            if time_step.last():
+                break
+        return time_step._replace(reward=reward, discount=discount)
+
+    def reset(self):
+        return self._env.reset()
+
+    def observation_spec(self):
+        return self._env.observation_spec()
+
+    def action_spec(self):
+        return self._env.action_spec()
+
+    def reward_spec(self):
+        return self._env.reward_spec()
+
+    def __getattr__(self, name):  # physics, task, ... for the pixel wrapper and TorchRL
+        return getattr(self._env, name)
+
+
+class DMCWrapper(DMControlWrapper):
+    """TorchRL's wrapper, also accepting the action-repeated env (it checks for dm_control types)."""
+
+    def _check_kwargs(self, kwargs):
+        if not isinstance(kwargs.get("env"), (ActionRepeat, pixels.Wrapper)):
+            raise TypeError("DMCWrapper wraps an ActionRepeat or pixels.Wrapper env")
+TASKS = {f"{domain}_{task}": (domain, task) for domain, task in suite.ALL_TASKS}
+
+
+def check(cfg) -> None:
+    if cfg["name"] not in TASKS:
+        raise TaskConfigError(f"unknown DMC task {cfg['name']!r}; valid: {', '.join(sorted(TASKS))}")
+    if cfg["render"] not in render.PROFILES:
+        raise TaskConfigError(f"unknown render profile {cfg['render']!r}; valid: "
+                              f"{', '.join(render.PROFILES)}")
+
+
+def make(cfg, seed: int, evaluation: bool = False):
+    if isinstance(cfg, DictConfig):
+        cfg = OmegaConf.to_container(cfg, resolve=True)
+    domain, task = TASKS[cfg["name"]]
+    env = ActionRepeat(suite.load(domain, task, task_kwargs={"random": seed}),
+                       int(cfg["action_repeat"]))
+    if cfg["obs"] == "fixed":
+        # Model-side settings must precede the first render, which creates the GL context.
+        render.apply_to_model(env.physics.model.ptr, cfg["render"])
+        camera = cfg["camera_id"] if cfg["camera_id"] is not None else (2 if domain == "quadruped" else 0)
+        env = pixels.Wrapper(env, pixels_only=True, render_kwargs={
+            "height": cfg["image_size"], "width": cfg["image_size"], "camera_id": camera,
+            "render_flag_overrides": render.render_flag_overrides(cfg["render"])})
+    wrapped = DMCWrapper(env)
+    if cfg["obs"] == "fixed":
+        transforms = [PermuteTransform((-1, -3, -2), in_keys=["pixels"]),        # HWC -> CHW
+                      CatFrames(N=int(cfg["frame_stack"]), dim=-3, in_keys=["pixels"])]
+    else:
+        state_keys = list(wrapped.observation_spec.keys())
+        transforms = [CatTensors(in_keys=state_keys, out_key="observation", del_keys=True),
+                      DoubleToFloat()]
+    out = TransformedEnv(wrapped)
+    for transform in transforms:
+        out.append_transform(transform)
+    out.set_seed(seed)
+    return out

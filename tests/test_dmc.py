@@ -1,0 +1,59 @@
+"""DMC adapter: state and pixel modes, DrQ-v2's frame stack and action repeat, render profiles."""
+import numpy as np
+import pytest
+import torch
+from torchrl.envs.utils import check_env_specs
+
+import tasks
+from tasks import TaskConfigError
+from tests.conftest import compose_cfg
+
+
+def dmc(*overrides):
+    return compose_cfg("task=dmc/cartpole_swingup", *overrides).task
+
+
+@pytest.mark.parametrize("obs,key,shape,dtype", [
+    ("state", "observation", (5,), torch.float32),
+    ("fixed", "pixels", (9, 84, 84), torch.uint8)])   # 3 stacked RGB frames, channels first
+def test_modes_have_correct_specs(obs, key, shape, dtype):
+    env = tasks.make(dmc(f"task.obs={obs}"), seed=0)
+    check_env_specs(env)
+    td = env.reset()
+    assert td[key].shape == shape and td[key].dtype == dtype
+
+
+def test_fast_profile_keeps_shape_and_dtype_and_scene():
+    frames = {}
+    for profile in ("default", "fast"):
+        env = tasks.make(dmc("task.obs=fixed", f"task.render={profile}"), seed=0)
+        frames[profile] = env.reset()["pixels"]
+    assert frames["fast"].shape == frames["default"].shape
+    assert frames["fast"].dtype == frames["default"].dtype
+    # the scene stays recognisable: the same background and layout, only shading differs
+    difference = (frames["fast"].float() - frames["default"].float()).abs().mean()
+    assert difference < 20
+
+
+def test_action_repeat_sums_rewards_and_counts_steps():
+    cfg = dmc()
+    env = tasks.make(cfg, seed=3)
+    rollout = env.rollout(1000, break_when_any_done=True)
+    assert rollout.shape[0] == 1000 // cfg.action_repeat   # DMC episodes are 1000 sim steps
+    assert (rollout["next", "reward"] <= cfg.action_repeat + 1e-6).all()
+
+
+def test_seeded_resets_are_reproducible():
+    a, b = (tasks.make(dmc(), seed=5).reset()["observation"] for _ in range(2))
+    assert torch.equal(a, b)
+    assert not torch.equal(a, tasks.make(dmc(), seed=6).reset()["observation"])
+
+
+def test_unknown_task_names_the_valid_ones():
+    with pytest.raises(TaskConfigError, match="unknown DMC task 'cartpole_nope'; valid: .*cartpole_swingup"):
+        tasks.check(compose_cfg("task=dmc/base", "task.name=cartpole_nope").task)
+
+
+def test_any_suite_task_by_name():
+    env = tasks.make(compose_cfg("task=dmc/base", "task.name=hopper_hop").task, seed=0)
+    assert np.prod(env.reset()["observation"].shape) == 15
