@@ -12,7 +12,8 @@ import torch
 from tensordict import TensorDictBase
 from torchrl.data import Categorical
 
-ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn": "algos.dqn"}
+ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn": "algos.dqn",
+         "sac": "algos.sac", "ppo": "algos.ppo"}
 
 
 class AlgoConfigError(ValueError):

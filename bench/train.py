@@ -21,7 +21,7 @@ def summary_line(summary: dict, run_dir: Path) -> str:
     final = summary.get("final_metrics", {})
     name = summary.get("final_metric")
     shown = [f"{name}={final[name]:.3g}"] if name in final else []
-    if "success_rate" in final:
+    if final.get("success_rate") == final.get("success_rate") and "success_rate" in final:  # not NaN
         shown.append(f"success_rate={final['success_rate']:.2f}")
     head = f"{summary['status']}: {summary['task']} {summary['algo']} seed={summary['seed']}"
     tail = f"env_steps={summary.get('env_steps', 0)} wall={summary.get('wall_s', 0):.0f}s -> {run_dir}"

@@ -6,7 +6,7 @@ from tests.conftest import run_cli
 
 CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
-    "algo=nope": "unknown algo 'nope'; valid: dqn, qlearning, random",
+    "algo=nope": "unknown algo 'nope'; valid: dqn, ppo, qlearning, random, sac",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
@@ -25,7 +25,7 @@ def test_algorithm_that_cannot_act_in_the_task(tmp_path, algo, reason):
     assert result.returncode == 2
     assert result.stderr.strip().splitlines() == [
         f"error: algo={algo} cannot run task=ur10/reach_continuous: {reason}; "
-        "valid algos for this task: random"]
+        "valid algos for this task: ppo, random, sac"]
     assert not run_dir.exists()
 
 
@@ -59,7 +59,7 @@ def test_a_folder_holding_another_config_is_not_resumed(tmp_path):
 
 
 def test_incompatible_algorithm_is_rejected():
-    from torchrl.data import Bounded, Composite, Unbounded
+    from torchrl.data import Bounded, Categorical, Composite, Unbounded
 
     import algos
     obs = Composite(observation=Unbounded(shape=(3,)))
@@ -67,3 +67,6 @@ def test_incompatible_algorithm_is_rejected():
     assert "state_index" in algos.module("qlearning").incompatibility(obs, continuous)
     assert "one discrete action" in algos.module("dqn").incompatibility(obs, continuous)
     assert algos.module("random").incompatibility(obs, continuous) is None
+    assert algos.module("sac").incompatibility(obs, continuous) is None
+    assert "continuous" in algos.module("sac").incompatibility(obs, Categorical(4))
+    assert algos.module("ppo").incompatibility(obs, Categorical(4)) is None

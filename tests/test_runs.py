@@ -87,9 +87,19 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
         algo == "qlearning"  # an untrained greedy table can score identically across seeds
 
 
-def test_killed_run_resumes_to_the_same_eval_csv(tmp_path):
-    overrides = ["algo=dqn", "budget=smoke", "budget.total_steps=3000", "budget.eval_every=500",
-                 "algo.learning_starts_batches=1", "progress=false"]
+RESUMABLE = {
+    "dqn": ["task=ur10/reach", "algo=dqn", "budget.total_steps=3000", "budget.eval_every=500",
+            "algo.learning_starts_batches=1"],
+    "sac": ["task=ur10/reach_continuous", "algo=sac", "budget.total_steps=1500",
+            "budget.eval_every=250", "algo.learning_starts=256", "algo.batch_size=64"],
+    "ppo": ["task=ur10/reach_continuous", "algo=ppo", "budget.total_steps=3000",
+            "budget.eval_every=500", "algo.frames_per_batch=250", "algo.epochs=2"],
+}
+
+
+@pytest.mark.parametrize("algo", list(RESUMABLE))
+def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
+    overrides = [*RESUMABLE[algo], "budget=smoke", "progress=false"]
     assert train(tmp_path / "whole", *overrides).returncode == 0
 
     killed = tmp_path / "killed"
@@ -114,6 +124,7 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path):
     train_whole = pd.read_csv(tmp_path / "whole" / "train.csv").drop(columns=["fps"])
     train_resumed = pd.read_csv(killed / "train.csv").drop(columns=["fps"])
     pd.testing.assert_frame_equal(train_resumed, train_whole)
+    assert json.loads((killed / "summary.json").read_text())["updates"] > 0
 
 
 def test_interrupted_run_is_recorded_and_resumes(tmp_path):

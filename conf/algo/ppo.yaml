@@ -1,0 +1,16 @@
+# PPO (Schulman et al. 2017), CleanRL's MuJoCo defaults; the whole-body thesis (Table II) uses
+# 2 x 64 MLPs, batch 4000 and gamma 0.99.
+name: ppo
+hidden: [64, 64]
+activation: Tanh
+policy_output: tanh          # tanh: squashed into the action bounds; linear: unsquashed Gaussian
+lr: 3.0e-4
+gamma: 0.99
+gae_lambda: 0.95
+clip_epsilon: 0.2
+entropy_coeff: 0.0
+value_coeff: 0.5
+frames_per_batch: 2048       # frames collected per update
+epochs: 10
+minibatch_size: 64
+max_grad_norm: 0.5
