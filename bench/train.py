@@ -1,6 +1,7 @@
 """python -m bench.train [overrides]: one run, or a sweep with -m. See conf/config.yaml."""
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -21,8 +22,9 @@ def summary_line(summary: dict, run_dir: Path) -> str:
     final = summary.get("final_metrics", {})
     name = summary.get("final_metric")
     shown = [f"{name}={final[name]:.3g}"] if name in final else []
-    if final.get("success_rate") == final.get("success_rate") and "success_rate" in final:  # not NaN
-        shown.append(f"success_rate={final['success_rate']:.2f}")
+    rate = final.get("success_rate")
+    if rate is not None and not math.isnan(rate):  # NaN: the task has no success notion
+        shown.append(f"success_rate={rate:.2f}")
     head = f"{summary['status']}: {summary['task']} {summary['algo']} seed={summary['seed']}"
     tail = f"env_steps={summary.get('env_steps', 0)} wall={summary.get('wall_s', 0):.0f}s -> {run_dir}"
     if summary["status"] in ("failed", "diverged"):
