@@ -18,8 +18,9 @@ from tests.conftest import ROOT, compose_cfg, run_cli
 
 def _can_act(task: str, algo: str) -> bool:
     """Pairs the suite refuses (Q-tables or DQN on continuous actions) are tested in test_bad_input."""
+    name, *extra = task.split()
     try:
-        validate(compose_cfg(f"task={task}", f"algo={algo}"))
+        validate(compose_cfg(f"task={name}", *extra, f"algo={algo}"))
         return True
     except ConfigError:
         return False
@@ -27,7 +28,7 @@ def _can_act(task: str, algo: str) -> bool:
 
 SMOKE_TASKS = [t for t in options("task") if t != "dmc/base"] + ["dmc/cartpole_swingup task.obs=fixed"]
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
-         if _can_act(task.split()[0], algo)]
+         if _can_act(task, algo)]
 
 
 def train(run_dir: Path, *overrides, timeout=600):
