@@ -15,18 +15,20 @@ from bench.record import atomic_write
 from bench.reference import PROJECT_ROOT, load_paper_table, paper_refs, paper_value, verdict
 from bench.stats import COUNTER_KEYS, estimate, load_runs
 
-COLUMNS = ["task", "algo", "metric", "goal", "n_seeds", "iqm", "mean", "ci_low", "ci_high",
+COLUMNS = ["task", "algo", "variant", "metric", "goal", "n_seeds", "iqm", "mean", "ci_low", "ci_high",
            "mean_ci_low", "mean_ci_high", "env_steps", "episodes", "wall_s", "paper_value",
            "paper_source", "verdict", "n_failed", "experiment"]
 
 
 def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
     refs, table, rows = paper_refs(), load_paper_table(), []
-    for (task, algo), group in runs.groupby(["task", "algo"], sort=True):
+    # Runs pool only with runs of the same config: a variant (e.g. algo.lr=1e-4) is its own row.
+    for (task, algo, variant), group in runs.groupby(["task", "algo", "variant"], sort=True):
         done = group[group.status == "completed"]
         n_failed = int(group.status.isin(["failed", "diverged"]).sum())
         if done.empty:
-            rows.append({"task": task, "algo": algo, "metric": "", "n_seeds": 0, "n_failed": n_failed,
+            rows.append({"task": task, "algo": algo, "variant": variant, "metric": "", "n_seeds": 0,
+                         "n_failed": n_failed,
                          "verdict": "no_completed_runs"})
             continue
         finals = pd.DataFrame(list(done.final_metrics))
@@ -38,9 +40,11 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
                 continue
             est = estimate(values)
             goal = goals.get(metric, "max")
-            value, source = paper_value(refs.get((task, algo, metric)), table)
+            value, source = paper_value(refs.get((task, algo, metric)) if not variant else None,
+                                        table)
             rows.append({
-                "task": task, "algo": algo, "metric": metric, "goal": goal, "n_seeds": est.n,
+                "task": task, "algo": algo, "variant": variant, "metric": metric, "goal": goal,
+                "n_seeds": est.n,
                 "iqm": est.iqm, "mean": est.mean, "ci_low": est.iqm_ci[0], "ci_high": est.iqm_ci[1],
                 "mean_ci_low": est.mean_ci[0], "mean_ci_high": est.mean_ci[1],
                 "env_steps": int(done.env_steps.mean()), "episodes": float(finals["episodes"].mean()),

@@ -60,9 +60,10 @@ def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     written, paper_table = [], load_paper_table()
     done = runs[runs.status == "completed"]
     for experiment, rows in experiment_tables().items():
+        ran = done[done.experiment == experiment]
         bars = []
         for row in rows:
-            finals = done[(done.task == row["task"]) & (done.algo == row["algo"])].final_metrics
+            finals = ran[(ran.task == row["task"]) & (ran.algo == row["algo"])].final_metrics
             values = [f[row["metric"]] for f in finals if row["metric"] in f]
             if not values:
                 continue

@@ -38,6 +38,8 @@ def collect_records(runs_dir: Path, records_dir: Path) -> int:
 
 def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
     paper_table, rows = load_paper_table(), []
+    if (runs.variant == "").any():  # the experiment as declared; variants stay in the leaderboard
+        runs = runs[runs.variant == ""]
     done = runs[runs.status == "completed"]
     for spec in experiment_tables()[name]:
         mine = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])]

@@ -108,7 +108,7 @@ class _StopFlag:
             signal.signal(sig, handler)
 
 
-def train(cfg: DictConfig, run_dir: Path) -> dict:
+def train(cfg: DictConfig, run_dir: Path, variant: str = "") -> dict:
     """Run (or resume) one job into `run_dir`; returns its summary. Never raises for a failed run:
     the failure is recorded in summary.json with its error."""
     record = RunRecord(run_dir)
@@ -116,7 +116,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     if previous and previous.get("status") == "completed":
         return previous
     identity = {"task": f"{cfg.task.family}/{cfg.task.name}", "algo": cfg.algo.name,
-                "seed": int(cfg.seed), "budget": cfg.budget.name, "experiment": cfg.name}
+                "seed": int(cfg.seed), "budget": cfg.budget.name, "experiment": cfg.name,
+                "variant": variant}
     record.write_config(OmegaConf.to_yaml(cfg, resolve=True))
     counters = Counters()
     try:

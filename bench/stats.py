@@ -71,12 +71,13 @@ def load_runs(root: Path) -> pd.DataFrame:
         rows.append({"run_dir": str(summary_path.parent), "task": summary["task"],
                      "algo": summary["algo"], "seed": summary["seed"], "status": summary["status"],
                      "experiment": summary.get("experiment"), "budget": summary.get("budget"),
+                     "variant": summary.get("variant", ""),
                      "env_steps": summary.get("env_steps", 0), "wall_s": summary.get("wall_s", 0.0),
                      "final_metric": summary.get("final_metric"),
                      "metric_goals": summary.get("metric_goals", {}),
                      "final_metrics": summary.get("final_metrics", {})})
     return pd.DataFrame(rows, columns=["run_dir", "task", "algo", "seed", "status", "experiment",
-                                       "budget", "env_steps", "wall_s", "final_metric",
+                                       "budget", "variant", "env_steps", "wall_s", "final_metric",
                                        "metric_goals", "final_metrics"])
 
 

@@ -56,7 +56,7 @@ def main(cfg: DictConfig) -> None:
             print(f"error: {run_dir} holds a run with a different config ({', '.join(changed)}); "
                   "pick another name=... or remove that folder", file=sys.stderr)
             sys.exit(2)
-    summary = train(cfg, run_dir)
+    summary = train(cfg, run_dir, variant=HydraConfig.get().job.override_dirname)
     print(summary_line(summary, run_dir), flush=True)
     multirun = HydraConfig.get().mode == RunMode.MULTIRUN
     if summary["status"] in ("failed", "diverged") and not multirun:

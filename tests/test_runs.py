@@ -163,8 +163,13 @@ def test_failed_run_in_a_sweep_is_recorded_and_the_sweep_goes_on(tmp_path):
 
     board = tmp_path / "board.csv"
     assert run_cli("bench.leaderboard", "--records", str(sweep), "--out", str(board)).returncode == 0
-    rows = pd.read_csv(board)
-    assert (rows.n_failed == 1).all() and (rows.n_seeds == 1).all()
+    rows = pd.read_csv(board, keep_default_na=False)
+    # the two runs differ in config, so each is its own row: the failed one counts as a failure
+    failed_row = rows[rows.variant.str.contains("no_such_shaping")]
+    assert failed_row.n_failed.tolist() == [1] and failed_row.n_seeds.tolist() == [0]
+    assert failed_row.verdict.tolist() == ["no_completed_runs"]
+    completed_rows = rows[~rows.variant.str.contains("no_such_shaping")]
+    assert (completed_rows.n_seeds == 1).all() and (completed_rows.n_failed == 0).all()
 
 
 def test_single_failed_run_exits_nonzero_with_one_line(tmp_path):
