@@ -30,8 +30,3 @@ def apply_to_model(model: mujoco.MjModel, profile: str) -> None:
 def render_flag_overrides(profile: str) -> dict:
     return dict(FAST_RENDER_FLAGS) if profile == "fast" else {}
 
-
-def apply_to_scene(scene: mujoco.MjvScene, profile: str) -> None:
-    """Scene-side flags for renderers that own their mjvScene (mujoco.Renderer, robosuite)."""
-    for name, value in render_flag_overrides(profile).items():
-        scene.flags[getattr(mujoco.mjtRndFlag, f"mjRND_{name.upper()}")] = value

@@ -125,7 +125,6 @@ class GridWorld:
     shape: tuple[int, ...]          # (16, 10, 11, 4)
     ee: np.ndarray                  # (7040, 3)
     collides: np.ndarray            # (7040,) arm touches table or pedestal
-    model_xml: str
 
     @property
     def n_states(self) -> int:
@@ -208,7 +207,7 @@ def _grid_world(grid_key: tuple, held: tuple, geometry_key: tuple) -> GridWorld:
     collides = np.zeros(len(ee), dtype=bool)
     for index, coords in enumerate(np.ndindex(*shape)):
         ee[index], collides[index] = arm.pose([g[c] for g, c in zip(grids, coords)])
-    return GridWorld(grids, shape, ee, collides, arm.xml)
+    return GridWorld(grids, shape, ee, collides)
 
 
 def _has_geom(model, name: str) -> bool:
