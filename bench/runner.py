@@ -65,24 +65,34 @@ def restore_rng_states(states: dict) -> None:
 
 def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int) -> dict:
     """Mean over `n_episodes` deterministic-policy episodes; task metrics are read at each
-    episode's last step. Re-seeding first makes every evaluation see the same episodes."""
+    episode's last step. Re-seeding first makes every evaluation see the same episodes. Tasks
+    whose evaluation cycles through named cases (`env.case_names`, e.g. the thesis's test goals)
+    also get each metric per case, as `<metric>@<case>`."""
     env.set_seed(seed)
-    returns, lengths, successes, metrics = [], [], [], {k: [] for k in metric_keys}
+    episodes = []
     for _ in range(n_episodes):
         with torch.no_grad():
             trajectory = env.rollout(max_steps, policy=lambda td: algo.act(td, explore=False),
                                      break_when_any_done=True)
         last = trajectory[-1]["next"]
-        returns.append(float(trajectory["next", "reward"].sum()))
-        lengths.append(trajectory.shape[0])
-        # Tasks without a success notion (DMC) report NaN, never a made-up 0.
-        successes.append(float(last["success"].any()) if "success" in last.keys() else float("nan"))
-        for key in metric_keys:
-            metrics[key].append(float(last[key].float().mean()))
-    row = {"return_mean": float(np.mean(returns)), "return_std": float(np.std(returns)),
-           "success_rate": float(np.mean(successes)), "ep_len_mean": float(np.mean(lengths)),
-           "n_episodes": n_episodes}
-    row.update({key: float(np.mean(values)) for key, values in metrics.items()})
+        episode = {"return_mean": float(trajectory["next", "reward"].sum()),
+                   "ep_len_mean": trajectory.shape[0],
+                   # Tasks without a success notion (DMC) report NaN, never a made-up 0.
+                   "success_rate": float(last["success"].any()) if "success" in last.keys() else float("nan"),
+                   **{key: float(last[key].float().mean()) for key in metric_keys}}
+        episode["case"] = int(last["case"]) if "case" in last.keys() else 0
+        episodes.append(episode)
+    keys = ["return_mean", "success_rate", "ep_len_mean", *metric_keys]
+    mean = {key: float(np.mean([e[key] for e in episodes])) for key in keys}
+    row = {"return_mean": mean.pop("return_mean"),
+           "return_std": float(np.std([e["return_mean"] for e in episodes])),
+           "success_rate": mean.pop("success_rate"), "ep_len_mean": mean.pop("ep_len_mean"),
+           "n_episodes": n_episodes, **mean}
+    names = getattr(env, "case_names", None) or []
+    for index, name in enumerate(names if len(names) > 1 else []):
+        of_case = [e for e in episodes if e["case"] == index]
+        for key in keys if of_case else []:
+            row[f"{key}@{name}"] = float(np.mean([e[key] for e in of_case]))
     return row
 
 
@@ -177,7 +187,7 @@ def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
     metric_keys = list(task_cfg.metrics)
     action_repeat = int(task_cfg.get("action_repeat", 1))
     run_eval = partial(evaluate, eval_env, algo, int(budget.eval_episodes),
-                       int(task_cfg.max_episode_steps), metric_keys,
+                       int(task_cfg.get("eval_max_episode_steps", task_cfg.max_episode_steps)), metric_keys,
                        int(cfg.seed) + EVAL_SEED_OFFSET)
 
     def log_eval():

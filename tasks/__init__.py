@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import importlib
 
-FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc", "gym": "tasks.gym"}
+FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc", "gym": "tasks.gym", "kelo": "tasks.kelo_fr3"}
 
 
 class TaskConfigError(ValueError):
