@@ -65,7 +65,9 @@ def validate(cfg: DictConfig) -> None:
         for key in POSITIVE_BUDGET_KEYS:
             _as_int(cfg.budget[key], f"budget.{key}", 1)
         tasks.check(cfg.task)
-        algos.module(cfg.algo.name)
+        algo_module = algos.module(cfg.algo.name)
+        if hasattr(algo_module, "check"):
+            algo_module.check(cfg.algo)
         observation_spec, action_spec = _task_specs(cfg.task)
         reason = algos.module(cfg.algo.name).incompatibility(observation_spec, action_spec)
     except (tasks.TaskConfigError, algos.AlgoConfigError) as error:

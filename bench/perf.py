@@ -99,6 +99,7 @@ def _dm_steps(env, n: int):
 
 def p1_rows(steps: int, rounds: int) -> list[Row]:
     import gymnasium
+    import mujoco
     from dm_control import suite
 
     import tasks
@@ -145,6 +146,20 @@ def p1_rows(steps: int, rounds: int) -> list[Row]:
                 gym_env.reset()
     rows.append(adapter_row("gym", "gym/half_cheetah", "state", "gymnasium env.step",
                             gym_raw, _ours(tasks.make(cfg, seed=0), steps), steps, rounds))
+
+    # KELO + Franka: MuJoCo's own stepping of the same model (one agent step = 10 physics steps of
+    # 1 ms under random controls) vs our env with its observations, rewards and metrics.
+    for task in ("navigation", "manipulation", "whole_body"):
+        env = tasks.make(_cfg(f"task=kelo/{task}").task, seed=0)
+        env.reset()
+        model, data = env.robot.model, mujoco.MjData(env.robot.model)
+        data.qpos[:], data.ctrl[:] = env.robot.data.qpos, env.robot.data.ctrl
+
+        def kelo_raw(model=model, data=data, substeps=env.robot.substeps):
+            for _ in range(steps):
+                mujoco.mj_step(model, data, nstep=substeps)
+        rows.append(adapter_row("kelo", f"kelo/{task}", "state", "mujoco mj_step x10",
+                                kelo_raw, _ours(env, steps), steps, rounds))
     return rows
 
 

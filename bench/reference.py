@@ -28,9 +28,22 @@ def experiment_tables() -> dict[str, list[dict]]:
     return tables
 
 
+def experiment_sweeps(name: str) -> list[dict]:
+    """The sweeps an experiment runs: its `sweeps:` list (each a Hydra sweep of its own, since one
+    Hydra sweep is a cartesian product), or [] for the one sweep of its `hydra.sweeper.params`."""
+    for path in sorted((CONF_DIR / "experiment").glob("*.yaml")):
+        cfg = OmegaConf.load(path)
+        if cfg.get("name", path.stem) == name:
+            return OmegaConf.to_container(cfg.get("sweeps") or [])
+    return []
+
+
 def paper_refs() -> dict[tuple[str, str, str], dict]:
+    """References by (task, algo, metric), for the leaderboard; rows of a variant are left out
+    (the leaderboard sets no variant against a paper value)."""
     return {(row["task"], row["algo"], row["metric"]): row["paper"]
-            for rows in experiment_tables().values() for row in rows if row.get("paper")}
+            for rows in experiment_tables().values() for row in rows
+            if row.get("paper") and not row.get("variant")}
 
 
 def official_curve(dmc_task: str) -> pd.DataFrame | None:

@@ -18,8 +18,8 @@ import pandas as pd
 
 from bench import leaderboard, plots
 from bench.record import RECORD_FILES, atomic_write
-from bench.reference import (PROJECT_ROOT, experiment_tables, load_paper_table, paper_spread,
-                             paper_value, verdict)
+from bench.reference import (PROJECT_ROOT, experiment_sweeps, experiment_tables, load_paper_table,
+                             paper_spread, paper_value, verdict)
 from bench.stats import estimate, load_runs, table_row_values
 
 
@@ -39,22 +39,24 @@ def collect_records(runs_dir: Path, records_dir: Path) -> int:
 
 def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
     paper_table, rows = load_paper_table(), []
-    if (runs.variant == "").any():  # the experiment as declared; variants stay in the leaderboard
-        runs = runs[runs.variant == ""]
+    declared = runs[runs.variant == ""] if (runs.variant == "").any() else runs
     for spec in experiment_tables()[name]:
-        mine = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])]
+        # A row names its variant when the experiment runs one (e.g. a budget for one algorithm);
+        # otherwise it takes the experiment as declared, and variants stay in the leaderboard.
+        pool = runs[runs.variant == spec["variant"]] if "variant" in spec else declared
+        mine = pool[(pool.task == spec["task"]) & (pool.algo == spec["algo"])]
         finals = table_row_values(mine, spec)
         paper, source = paper_value(spec.get("paper"), paper_table)
         spread = paper_spread(spec.get("paper"), paper_table)
         metric = spec["metric"] + (f" @ {int(spec['frame'])} frames" if "frame" in spec else "")
-        row = {"task": spec["task"], "algo": spec["algo"], "metric": metric,
+        row = {"task": spec["task"], "algo": spec.get("label", spec["algo"]), "metric": metric,
                "paper_value": paper, "paper_low": spread[0] if spread else None,
                "paper_high": spread[1] if spread else None, "paper_source": source,
                "n_seeds": len(finals),
                "n_failed": int(mine.status.isin(["failed", "diverged"]).sum())}
         if finals:
             est = estimate(finals)
-            goal = mine.metric_goals.iloc[0].get(spec["metric"], "max")
+            goal = mine.metric_goals.iloc[0].get(spec["metric"].split("@")[0], "max")  # per-case: its metric's
             row.update(iqm=round(est.iqm, 3), ci_low=round(est.iqm_ci[0], 3),
                        ci_high=round(est.iqm_ci[1], 3), mean=round(est.mean, 3),
                        env_steps=int(mine[mine.status.isin(["completed", "interrupted"])]
@@ -106,11 +108,11 @@ def main(argv=None) -> int:
     name = names[0]
     runs_dir, records_dir = args.root / "runs" / name, args.root / "records" / name
     if not args.no_run:
-        command = [sys.executable, "-m", "bench.train", "-m", *args.overrides,
-                   f"hydra.sweep.dir={runs_dir}"]
-        code = subprocess.call(command, cwd=PROJECT_ROOT)
-        if code == 2:
-            return 2
+        for sweep in experiment_sweeps(name) or [{}]:
+            command = [sys.executable, "-m", "bench.train", "-m", *args.overrides,
+                       *(f"{key}={value}" for key, value in sweep.items()), f"hydra.sweep.dir={runs_dir}"]
+            if subprocess.call(command, cwd=PROJECT_ROOT) == 2:
+                return 2
     if runs_dir.is_dir():  # also under --no-run: runs stopped mid-way (to resume) are recorded too
         collect_records(runs_dir, records_dir)
     runs = load_runs(records_dir) if records_dir.is_dir() else pd.DataFrame()

@@ -29,5 +29,5 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [task, algo, seed, experiment, name, progress, threads, logger,
+        exclude_keys: [task, algo, seed, experiment, name, progress, threads, logger, algo.nav_run, algo.man_run,
                        hydra.run.dir, hydra.sweep.dir, hydra/launcher, hydra.launcher.n_jobs]

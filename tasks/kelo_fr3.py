@@ -123,13 +123,10 @@ def build_mjcf(geometry: dict, base_control: str, arm_control: str, with_table: 
                              f'ctrlrange="-1 1" forcerange="-{limit} {limit}"/>')
     arm_body, arm_actuators = _children_of_arm(g, arm_control)
     t = g["table"]
-    table = (f'<body name="table" pos="{t["x"] + t["depth"] / 2} 0 0">'
-             f'<geom name="table_top" class="table" type="box" size="{t["depth"] / 2} {t["width"] / 2} 0.02" '
-             f'pos="0 0 {t["height"] - 0.02}"/>'
-             + "".join(f'<geom class="table" type="box" size="0.03 0.03 {(t["height"] - 0.04) / 2}" '
-                       f'pos="{sx * (t["depth"] / 2 - 0.05)} {sy * (t["width"] / 2 - 0.05)} {(t["height"] - 0.04) / 2}"/>'
-                       for sx in (1, -1) for sy in (1, -1))
-             + '</body>') if with_table else ""
+    # A solid workbench: the base cannot pass under it, so driving into it is a collision (eq. 12).
+    table = (f'<body name="table" pos="{t["x"] + t["depth"] / 2} 0 {t["height"] / 2}">'
+             f'<geom name="table" class="table" type="box" size="{t["depth"] / 2} {t["width"] / 2} '
+             f'{t["height"] / 2}"/></body>') if with_table else ""
     ax, az = g["arm_mount"]
     return f"""
 <mujoco model="kelo_fr3">
@@ -676,7 +673,8 @@ class WholeBodyEnv(_ArmTarget, KeloEnv):
                 "final_error": self._ee_distance(), "ee_trajectory_length": self.ee_length}
 
 
-ENVS = {"navigation": NavigationEnv, "manipulation": ManipulationEnv, "whole_body": WholeBodyEnv}
+ENVS = {"navigation": NavigationEnv, "navigation_active4": NavigationEnv, "navigation_active8": NavigationEnv,
+        "manipulation": ManipulationEnv, "manipulation_velocity": ManipulationEnv, "whole_body": WholeBodyEnv}
 
 
 def check(cfg) -> None:
@@ -688,7 +686,7 @@ def check(cfg) -> None:
                               f"{', '.join(BASE_CONTROLS)}")
     if cfg["arm_control"] not in ARM_CONTROLS:
         raise TaskConfigError(f"task.arm_control={cfg['arm_control']!r} is not one of {', '.join(ARM_CONTROLS)}")
-    if cfg["name"] != "navigation" and cfg["base_control"] != "passive":
+    if not cfg["name"].startswith("navigation") and cfg["base_control"] != "passive":
         raise TaskConfigError(f"kelo/{cfg['name']} drives the base by twist only: task.base_control "
                               f"must be passive (active wheel control is a navigation setting, Table IV)")
 
