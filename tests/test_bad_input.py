@@ -6,7 +6,7 @@ from tests.conftest import run_cli
 
 CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
-    "algo=nope": "unknown algo 'nope'; valid: dqn, drqv2, ppo, qlearning, random, sac",
+    "algo=nope": "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_linear, qlearning, random, sac",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
@@ -21,7 +21,16 @@ CASES = {
         "task.depth=false",
     "task=dmc/base task.name=cartpole_spin": "unknown DMC task 'cartpole_spin'; valid: "
         + ", ".join(sorted(__import__("tasks.dmc").dmc.TASKS)),
-    "algo=dqn num_envs=2": "algo=dqn learns from one env; num_envs=2 works with: ppo, random, sac",
+    "algo=dqn num_envs=2": "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_linear, random, sac",
+    "task=kelo/navigation task.base_control=wheels": "task.base_control='wheels' is not one of passive, "
+        "active4, active8",
+    "task=kelo/manipulation task.base_control=active8": "kelo/manipulation drives the base by twist only: "
+        "task.base_control must be passive (active wheel control is a navigation setting, Table IV)",
+    "task=kelo/whole_body algo=hrl_pretrained": "algo.nav_run must be the folder of a ppo run on "
+        "kelo/navigation (with config.yaml and a checkpoint); None is not",
+    "task=kelo/navigation algo=hrl_joint": "algo=hrl_joint cannot run task=kelo/navigation: it needs a "
+        "task with per-level observations and rewards (obs_high, obs_nav, obs_man, reward_nav, "
+        "reward_man: kelo/whole_body); valid algos for this task: ppo, ppo_linear, random, sac",
     "task=gym/base task.env_id=HalfCheetah-v9": "unknown gymnasium env 'HalfCheetah-v9'; valid "
         "MuJoCo ids: " + ", ".join(__import__("tasks.gym").gym.mujoco_env_ids()),
 }
@@ -39,7 +48,7 @@ def test_algorithm_that_cannot_act_in_the_task(tmp_path, algo, reason):
     assert result.returncode == 2
     assert result.stderr.strip().splitlines() == [
         f"error: algo={algo} cannot run task=ur10/reach_continuous: {reason}; "
-        "valid algos for this task: ppo, random, sac"]
+        "valid algos for this task: ppo, ppo_linear, random, sac"]
     assert not run_dir.exists()
 
 
