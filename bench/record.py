@@ -24,7 +24,8 @@ import torch
 
 EVAL_COLUMNS = ("frames", "env_steps", "updates", "episodes", "wall_s", "return_mean", "return_std",
                 "success_rate", "ep_len_mean", "n_episodes")
-RECORD_FILES = ("config.yaml", "eval.csv", "train.csv", "summary.json")
+TRAJECTORIES = "trajectories.csv"   # per-step positions of the final evaluation, where a task has them
+RECORD_FILES = ("config.yaml", "eval.csv", "train.csv", "summary.json", TRAJECTORIES)
 CHECKPOINT = Path("checkpoint") / "state.pt"
 _UMASK = os.umask(0)
 os.umask(_UMASK)

@@ -25,10 +25,11 @@ from tqdm import tqdm
 import algos
 import tasks
 from bench.loggers import MetricLogger
-from bench.record import RunRecord
+from bench.record import TRAJECTORIES, RunRecord, atomic_write, rows_to_csv
 
 logging.getLogger("torchrl").setLevel(logging.WARNING)  # its per-buffer INFO lines drown the bar
 EVAL_SEED_OFFSET = 1_000_003  # evaluation episodes never share the training env's random stream
+TRACE_EVERY = 5               # steps between two kept positions of a final-evaluation trajectory
 
 
 class Diverged(RuntimeError):
@@ -63,11 +64,13 @@ def restore_rng_states(states: dict) -> None:
     torch.set_rng_state(states["torch"])
 
 
-def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int) -> dict:
+def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int,
+             traces: list | None = None) -> dict:
     """Mean over `n_episodes` deterministic-policy episodes; task metrics are read at each
     episode's last step. Re-seeding first makes every evaluation see the same episodes. Tasks
     whose evaluation cycles through named cases (`env.case_names`, e.g. the thesis's test goals)
-    also get each metric per case, as `<metric>@<case>`."""
+    also get each metric per case, as `<metric>@<case>`. Tasks with a per-step `trace` (positions,
+    named by `env.trace_columns`) append one row per step to `traces` when it is given."""
     env.set_seed(seed)
     episodes = []
     for _ in range(n_episodes):
@@ -81,6 +84,14 @@ def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int)
                    "success_rate": float(last["success"].any()) if "success" in last.keys() else float("nan"),
                    **{key: float(last[key].float().mean()) for key in metric_keys}}
         episode["case"] = int(last["case"]) if "case" in last.keys() else 0
+        if traces is not None and "trace" in last.keys():
+            names = getattr(env, "case_names", None) or []
+            path = trajectory["next", "trace"].tolist()
+            for step, values in enumerate(path, start=1):
+                if step % TRACE_EVERY and step != len(path):
+                    continue   # every TRACE_EVERY-th step (and the last), in millimetres: plots, not replays
+                traces.append({"episode": len(episodes), "case": names[episode["case"]] if names else "",
+                               "step": step, **{k: round(v, 3) for k, v in zip(env.trace_columns, values)}})
         episodes.append(episode)
     keys = ["return_mean", "success_rate", "ep_len_mean", *metric_keys]
     mean = {key: float(np.mean([e[key] for e in episodes])) for key in keys}
@@ -191,8 +202,12 @@ def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
                        int(cfg.seed) + EVAL_SEED_OFFSET)
 
     def log_eval():
+        final = c.env_steps >= int(budget.total_steps)
+        traces = [] if final else None   # the final policy's paths, for trajectory plots
         row = {"frames": c.env_steps * action_repeat, "env_steps": c.env_steps, "updates": c.updates,
-               "episodes": c.episodes, "wall_s": round(c.wall_s, 3), **run_eval()}
+               "episodes": c.episodes, "wall_s": round(c.wall_s, 3), **run_eval(traces=traces)}
+        if traces:
+            atomic_write(record.dir / TRAJECTORIES, rows_to_csv(traces, leading=tuple(traces[0])))
         record.eval_rows.append(row)
         logger.log("eval", row, c.env_steps)
         c.next_eval += int(budget.eval_every)

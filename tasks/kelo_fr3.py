@@ -348,6 +348,8 @@ class KeloEnv(EnvBase):
 
     uses_table = True
     metrics: tuple[str, ...] = ()
+    # Per-step positions kept from the final evaluation (trajectories.csv, Figs. 8 and 10).
+    trace_columns = ("base_x", "base_y", "ee_x", "ee_y", "ee_z", "goal_x", "goal_y", "goal_z")
 
     def __init__(self, cfg: dict, seed: int = 0, evaluation: bool = False):
         super().__init__(batch_size=torch.Size([]))
@@ -358,7 +360,7 @@ class KeloEnv(EnvBase):
         self._cursor = 0
         self.observation_spec = Composite(
             success=_flag(), collision=_flag(), case=Categorical(max(len(self.cases), 1), shape=(1,), dtype=torch.int64),
-            episode_step=Unbounded(shape=(1,), dtype=torch.int64),
+            episode_step=Unbounded(shape=(1,), dtype=torch.int64), trace=_vector(len(self.trace_columns)),
             **{key: _scalar() for key in self.metrics}, **self._observation_specs())
         self.action_spec = self._action_spec()
         self.reward_spec = _scalar()
@@ -386,6 +388,10 @@ class KeloEnv(EnvBase):
     def _observation(self) -> dict:
         raise NotImplementedError
 
+    def _goal(self) -> np.ndarray:
+        """The point the task drives to, in the world frame (3,)."""
+        raise NotImplementedError
+
     # ----------------------------------------------------------------------------- TorchRL API
     def _set_seed(self, seed):
         self.rng = np.random.default_rng(seed)
@@ -409,6 +415,8 @@ class KeloEnv(EnvBase):
     def _tensordict(self, reward, terminated: bool) -> TensorDict:
         truncated = not terminated and self.t >= self.max_steps
         out = {key: _f32(value) for key, value in self._observation().items()}
+        xy, _ = self.robot.base_pose()
+        out["trace"] = _f32(np.concatenate([xy, self.robot.ee(), self._goal()]))
         out.update(success=torch.tensor([self.success]), collision=torch.tensor([self.collision]),
                    case=torch.tensor([self.case_index]), episode_step=torch.tensor([self.t]),
                    done=torch.tensor([terminated or truncated]), terminated=torch.tensor([terminated]),
@@ -477,6 +485,9 @@ class NavigationEnv(KeloEnv):
     def _restored(self):
         self.robot.show_target([*self.goal, 0.01])
 
+    def _goal(self):
+        return np.array([*self.goal, 0.0])
+
     def _apply(self, action):
         self.robot.command_base(action)
         self.robot.command_arm(np.zeros(3))
@@ -530,6 +541,9 @@ class _ArmTarget:
 
     def _ee_distance(self) -> float:
         return float(np.linalg.norm(self.robot.ee() - self.target))
+
+    def _goal(self):
+        return self.target
 
     def _manipulation_reward(self) -> tuple[float, bool, bool]:
         """Eq. (9): (reward, reached, collided)."""

@@ -16,20 +16,20 @@ algo:
 hydra:
   sweeper:
     params:
-      seed: 0,1,2
+      seed: 0,1
 
 # One Hydra sweep is a cartesian product; these are the thesis's seven settings. SAC runs at a
 # third of PPO's steps: it updates every step and is ~5x slower per step here.
 sweeps:
   - {task: kelo/navigation, algo: "ppo,ppo_linear"}
   - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear"}
-  - {task: kelo/navigation, algo: sac, budget.total_steps: 50000, budget.eval_every: 10000}
+  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000}
 
 table:
   - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: return_mean,
      paper: {source: wbm_thesis, table: IV, method: PPO-tanh passive, task: navigation, metric: average_return}}
   - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: return_mean,
-     variant: "budget.eval_every=10000,budget.total_steps=50000",
+     variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: IV, method: SAC-tanh passive, task: navigation, metric: average_return}}
   - {task: kelo/navigation, algo: ppo_linear, label: PPO-linear passive, metric: return_mean,
      paper: {source: wbm_thesis, table: IV, method: PPO-linear passive, task: navigation, metric: average_return}}
@@ -66,27 +66,27 @@ table:
      paper: {source: wbm_thesis, table: V, method: PPO, task: "navigation goal (-4.2;4.2)", metric: time_s}}
   - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: "trajectory_length@g-4.2_4.2",
      paper: {source: wbm_thesis, table: V, method: PPO, task: "navigation goal (-4.2;4.2)", metric: trajectory_length_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g5_0", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g5_0", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (5;0)", metric: peak_deviation_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g5_0", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g5_0", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (5;0)", metric: time_s}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g5_0", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g5_0", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (5;0)", metric: trajectory_length_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g0_5", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g0_5", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (0;5)", metric: peak_deviation_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g0_5", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g0_5", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (0;5)", metric: time_s}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g0_5", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g0_5", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (0;5)", metric: trajectory_length_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (4.2;4.2)", metric: peak_deviation_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (4.2;4.2)", metric: time_s}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (4.2;4.2)", metric: trajectory_length_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g-4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "peak_deviation@g-4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (-4.2;4.2)", metric: peak_deviation_m}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g-4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "time_to_goal@g-4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (-4.2;4.2)", metric: time_s}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g-4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=50000",
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: "trajectory_length@g-4.2_4.2", variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: V, method: SAC, task: "navigation goal (-4.2;4.2)", metric: trajectory_length_m}}

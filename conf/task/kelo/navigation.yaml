@@ -20,9 +20,9 @@ metrics: [peak_deviation, time_to_goal, trajectory_length, final_distance]
 metric_goals: {return_mean: max, success_rate: max, peak_deviation: min, time_to_goal: min,
                trajectory_length: min, final_distance: min}
 final_metric: return_mean
-# Env (agent) steps. The thesis's PPO-tanh needed 12M (Table IV); `cpu` is the issue's target
-# budget of at most 2.4M.
+# Env (agent) steps. The thesis's PPO-tanh needed 12M (Table IV); PPO-tanh here reaches every goal
+# by ~50k (kelo_probe runs), so `cpu` gives 100k, far under the issue's 2.4M ceiling.
 budgets:
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 4, train_log_every: 100}
-  cpu: {total_steps: 1000000, eval_every: 100000, eval_episodes: 4, train_log_every: 20000}
+  cpu: {total_steps: 100000, eval_every: 20000, eval_episodes: 4, train_log_every: 4000}
   paper: {total_steps: 12000000, eval_every: 200000, eval_episodes: 40, train_log_every: 20000}
