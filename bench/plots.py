@@ -18,7 +18,8 @@ import pandas as pd
 
 from bench.reference import (PROJECT_ROOT, experiment_tables, load_paper_table, official_curve,
                              paper_value)
-from bench.stats import curve_estimates, estimate, load_curves, load_runs, table_row_values
+from bench.record import TRAJECTORIES
+from bench.stats import curve_estimates, estimate, load_curves, load_runs, runs_for_row, table_row_values
 
 
 def _slug(text: str) -> str:
@@ -80,36 +81,80 @@ def _official_drqv2(ax, dmc_task: str, up_to: int) -> None:
 
 
 def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
+    """Ours (IQM, 95% CI) beside the paper value for every table row; one panel per metric, since
+    a table may mix returns, rates and metres."""
     written, paper_table = [], load_paper_table()
     for experiment, rows in experiment_tables().items():
         ran = runs[runs.experiment == experiment]
-        bars = []
+        panels: dict[str, list] = {}
         for row in rows:
-            values = table_row_values(ran, row)
+            values = table_row_values(runs_for_row(ran, row), row)
             if not values:
                 continue
-            est = estimate(values)
             paper, _ = paper_value(row.get("paper"), paper_table)
             at = f" @ {row['frame']}" if "frame" in row else ""
-            bars.append((f"{row['task']}\n{row['algo']}\n{row['metric']}{at}", est, paper))
-        if not bars:
+            metric, _, case = row["metric"].partition("@")
+            label = f"{row['task']}\n{row.get('label', row['algo'])}" + (f"\n{case}" if case else "")
+            panels.setdefault(metric + at, []).append((label, estimate(values), paper))
+        if not panels:
             continue
-        fig, ax = plt.subplots(figsize=(max(5, 1.8 * len(bars)), 4))
-        for i, (label, est, paper) in enumerate(bars):
-            ax.bar(i, est.iqm, color="tab:blue", alpha=0.8,
-                   label="ours (IQM, 95% CI)" if i == 0 else None)
-            ax.errorbar(i, est.iqm, yerr=[[est.iqm - est.iqm_ci[0]], [est.iqm_ci[1] - est.iqm]],
-                        color="k", capsize=4)
-            if paper is not None:
-                ax.scatter(i, paper, marker="D", color="tab:red", zorder=3,
-                           label="paper" if i == 0 or "paper" not in
-                           ax.get_legend_handles_labels()[1] else None)
-        ax.set_xticks(range(len(bars)), [b[0] for b in bars], fontsize=7)
-        ax.set_title(f"{experiment}: ours vs paper")
-        ax.grid(axis="y", alpha=0.3)
-        ax.legend(fontsize=8)
+        width = max(len(bars) for bars in panels.values())
+        fig, axes = plt.subplots(len(panels), 1, figsize=(max(5, 1.6 * width), 3.6 * len(panels)),
+                                 squeeze=False)
+        for ax, (metric, bars) in zip(axes[:, 0], panels.items()):
+            for i, (label, est, paper) in enumerate(bars):
+                ax.bar(i, est.iqm, color="tab:blue", alpha=0.8, label="ours (IQM, 95% CI)" if i == 0 else None)
+                ax.errorbar(i, est.iqm, yerr=[[est.iqm - est.iqm_ci[0]], [est.iqm_ci[1] - est.iqm]],
+                            color="k", capsize=4)
+                if paper is not None:
+                    ax.scatter(i, paper, marker="D", color="tab:red", zorder=3,
+                               label="paper" if "paper" not in ax.get_legend_handles_labels()[1] else None)
+            ax.set_xticks(range(len(bars)), [b[0] for b in bars], fontsize=7)
+            ax.set_ylabel(metric)
+            ax.grid(axis="y", alpha=0.3)
+            ax.legend(fontsize=8)
+        axes[0, 0].set_title(f"{experiment}: ours vs paper")
         fig.tight_layout()
         path = out_dir / experiment / "paper_vs_ours.png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
+    """Top views of the final evaluation's paths (the whole-body thesis's Figs. 8 and 10): the
+    base for navigation tasks, the end effector (and the base, dashed) otherwise; one panel per
+    algorithm, its lowest seed."""
+    written = []
+    traced = runs[[(Path(d) / TRAJECTORIES).exists() for d in runs.run_dir]] if len(runs) else runs
+    for (experiment, task), group in traced.groupby(["experiment", "task"]):
+        algos = sorted(group.algo.unique())
+        fig, axes = plt.subplots(1, len(algos), figsize=(5 * len(algos), 4.6), squeeze=False)
+        for ax, algo in zip(axes[0], algos):
+            run = group[group.algo == algo].sort_values("seed").iloc[0]
+            paths = pd.read_csv(Path(run.run_dir) / TRAJECTORIES)
+            navigation = task.split("/", 1)[1].startswith("navigation")
+            for (episode, case), path in paths.groupby(["episode", "case"], dropna=False):
+                name = case if isinstance(case, str) else f"episode {episode}"
+                x, y = ("base_x", "base_y") if navigation else ("ee_x", "ee_y")
+                line, = ax.plot(path[x], path[y], label=name, linewidth=1.2)
+                if not navigation:
+                    ax.plot(path.base_x, path.base_y, color=line.get_color(), linestyle="--", linewidth=0.8)
+                ax.scatter(path.goal_x.iloc[0], path.goal_y.iloc[0], marker="*", s=90, color=line.get_color())
+                ax.plot([path[x].iloc[0], path.goal_x.iloc[0]], [path[y].iloc[0], path.goal_y.iloc[0]],
+                        color=line.get_color(), linestyle=":", linewidth=0.6)
+            ax.set_title(f"{algo} (seed {run.seed}): {'base' if navigation else 'end effector (base dashed)'}")
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+            ax.set_aspect("equal", adjustable="datalim")
+            ax.grid(alpha=0.3)
+            if paths.episode.nunique() <= 8:
+                ax.legend(fontsize=7)
+        fig.suptitle(f"{experiment}: {task}, final evaluation\n(straight line dotted, goal *)", fontsize=9)
+        fig.tight_layout()
+        path = out_dir / experiment / f"{_slug(task)}_trajectories.png"
         path.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(path, dpi=110)
         plt.close(fig)
@@ -126,7 +171,7 @@ def main(argv=None) -> int:
     if runs.empty:
         print(f"error: no run records (summary.json) under {args.records}", file=sys.stderr)
         return 2
-    written = learning_curves(runs, args.out) + paper_bars(runs, args.out)
+    written = learning_curves(runs, args.out) + paper_bars(runs, args.out) + trajectory_plots(runs, args.out)
     for path in written:
         print(f"wrote {path}")
     return 0

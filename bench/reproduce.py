@@ -20,7 +20,7 @@ from bench import leaderboard, plots
 from bench.record import RECORD_FILES, atomic_write
 from bench.reference import (PROJECT_ROOT, experiment_sweeps, experiment_tables, load_paper_table,
                              paper_spread, paper_value, verdict)
-from bench.stats import estimate, load_runs, table_row_values
+from bench.stats import estimate, load_runs, runs_for_row, table_row_values
 
 
 def collect_records(runs_dir: Path, records_dir: Path) -> int:
@@ -39,12 +39,8 @@ def collect_records(runs_dir: Path, records_dir: Path) -> int:
 
 def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
     paper_table, rows = load_paper_table(), []
-    declared = runs[runs.variant == ""] if (runs.variant == "").any() else runs
     for spec in experiment_tables()[name]:
-        # A row names its variant when the experiment runs one (e.g. a budget for one algorithm);
-        # otherwise it takes the experiment as declared, and variants stay in the leaderboard.
-        pool = runs[runs.variant == spec["variant"]] if "variant" in spec else declared
-        mine = pool[(pool.task == spec["task"]) & (pool.algo == spec["algo"])]
+        mine = runs_for_row(runs, spec)
         finals = table_row_values(mine, spec)
         paper, source = paper_value(spec.get("paper"), paper_table)
         spread = paper_spread(spec.get("paper"), paper_table)

@@ -93,6 +93,16 @@ def load_curves(run_dirs, metric: str, x: str = "env_steps"):
     return np.stack([t[metric].to_numpy()[:length] for t in tables]), steps
 
 
+def runs_for_row(runs: pd.DataFrame, spec: dict) -> pd.DataFrame:
+    """The runs a table row speaks for: its task and algo, in the variant the row names, or else
+    the experiment as declared (its variants stay in the leaderboard)."""
+    if "variant" in spec:
+        pool = runs[runs.variant == spec["variant"]]
+    else:
+        pool = runs[runs.variant == ""] if (runs.variant == "").any() else runs
+    return pool[(pool.task == spec["task"]) & (pool.algo == spec["algo"])]
+
+
 def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
     """One value per run for a row of an experiment's `table:` (runs of that task and algo): the
     final `metric` of each completed run, or with `frame: N` the metric at evaluation frame N of

@@ -101,6 +101,11 @@ RESUMABLE = {
               "budget.eval_every=100", "budget.eval_episodes=1", "algo.num_seed_frames=200",
               "algo.num_expl_steps=50", "algo.batch_size=32", "algo.hidden_dim=64",
               "algo.buffer_size=5000"],
+    # three learners, an option running across the kill, and a high-level transition left open
+    # at a batch end
+    "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120", "algo=hrl_joint",
+                  "budget.total_steps=1200", "budget.eval_every=300", "budget.eval_episodes=1",
+                  "algo.frames_per_batch=150", "algo.n_low=7", "algo.low.epochs=2", "algo.high.epochs=2"],
 }
 
 

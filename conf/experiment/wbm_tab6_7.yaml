@@ -18,7 +18,7 @@ hydra:
     params:
       task: kelo/manipulation,kelo/manipulation_velocity
       algo: ppo
-      seed: 0,1,2
+      seed: 0
 
 table:
   - {task: kelo/manipulation, algo: ppo, label: PPO position control, metric: return_mean,
