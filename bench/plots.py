@@ -26,6 +26,13 @@ def _slug(text: str) -> str:
     return text.replace("/", "_")
 
 
+def _save(fig, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     written = []
     # Interrupted runs (to be resumed) are curves too, up to where they stopped.
@@ -60,11 +67,7 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
             ax.legend(fontsize=8)
         fig.suptitle(f"{experiment}: {task}")
         fig.tight_layout()
-        path = out_dir / experiment / f"{_slug(task)}_curves.png"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        written.append(path)
+        written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_curves.png"))
     return written
 
 
@@ -115,11 +118,7 @@ def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
             ax.legend(fontsize=8)
         axes[0, 0].set_title(f"{experiment}: ours vs paper")
         fig.tight_layout()
-        path = out_dir / experiment / "paper_vs_ours.png"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        written.append(path)
+        written.append(_save(fig, out_dir / experiment / "paper_vs_ours.png"))
     return written
 
 
@@ -154,11 +153,7 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
                 ax.legend(fontsize=7)
         fig.suptitle(f"{experiment}: {task}, final evaluation\n(straight line dotted, goal *)", fontsize=9)
         fig.tight_layout()
-        path = out_dir / experiment / f"{_slug(task)}_trajectories.png"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        written.append(path)
+        written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_trajectories.png"))
     return written
 
 

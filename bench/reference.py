@@ -34,7 +34,7 @@ def experiment_sweeps(name: str) -> list[dict]:
     for path in sorted((CONF_DIR / "experiment").glob("*.yaml")):
         cfg = OmegaConf.load(path)
         if cfg.get("name", path.stem) == name:
-            return OmegaConf.to_container(cfg.get("sweeps") or [])
+            return OmegaConf.to_container(cfg.sweeps) if cfg.get("sweeps") else []
     return []
 
 

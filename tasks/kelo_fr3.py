@@ -448,8 +448,12 @@ class KeloEnv(EnvBase):
         """Re-derive what depends on restored fields (the target marker)."""
 
 
-def _delta_reward(previous: float, current: float) -> float:
-    """The thesis's kernel G(d_{t-1}, d_t): the distance closed this step."""
+def _case_reward(cases, previous: float, current: float) -> float:
+    """Eqs. (7), (9), (12): the first case that holds pays its reward; otherwise the kernel
+    G(d_{t-1}, d_t), the distance closed this step."""
+    for holds, reward in cases:
+        if holds:
+            return float(reward)
     return previous - current
 
 
@@ -503,14 +507,10 @@ class NavigationEnv(KeloEnv):
         self.last_xy = xy
         success = distance <= rew["goal_radius"]
         wander = distance > rew["look_ahead"]
-        if success:
-            reward = rew["goal_reward"]
-        elif wander:
-            reward = rew["wander_penalty"]
-        else:
-            reward = _delta_reward(self.previous_distance, distance)
+        reward = _case_reward(((success, rew["goal_reward"]), (wander, rew["wander_penalty"])),
+                              self.previous_distance, distance)
         self.previous_distance = distance
-        return float(reward), success, False, success or wander
+        return reward, success, False, success or wander
 
     def _observation(self):
         xy, yaw = self.robot.base_pose()
@@ -551,14 +551,10 @@ class _ArmTarget:
         distance = self._ee_distance()
         self.min_distance = min(self.min_distance, distance)
         reached, collided = distance < rew["target_radius"], self.robot.ee_force() > rew["collision_force"]
-        if reached:
-            reward = rew["target_reward"]
-        elif collided:
-            reward = rew["collision_penalty"]
-        else:
-            reward = _delta_reward(self.previous_ee_distance, distance)
+        reward = _case_reward(((reached, rew["target_reward"]), (collided, rew["collision_penalty"])),
+                              self.previous_ee_distance, distance)
         self.previous_ee_distance = distance
-        return float(reward), reached, collided
+        return reward, reached, collided
 
 
 class ManipulationEnv(_ArmTarget, KeloEnv):
@@ -655,12 +651,9 @@ class WholeBodyEnv(_ArmTarget, KeloEnv):
         base_distance = self._base_distance()
         base_collided = self.robot.body_touches_table()
         wander = base_distance > rew["wander_distance"]
-        if base_collided:      # eq. (12)
-            self.reward_nav = rew["collision_penalty"]
-        elif wander:
-            self.reward_nav = rew["wander_penalty"]
-        else:
-            self.reward_nav = _delta_reward(self.previous_base_distance, base_distance)
+        self.reward_nav = _case_reward(((base_collided, rew["collision_penalty"]),   # eq. (12)
+                                        (wander, rew["wander_penalty"])),
+                                       self.previous_base_distance, base_distance)
         self.previous_base_distance = base_distance
         ee = self.robot.ee()
         self.ee_length += float(np.linalg.norm(ee - self.last_ee))

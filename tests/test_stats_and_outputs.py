@@ -124,3 +124,21 @@ def test_plots_from_records(records, tmp_path):
 def test_leaderboard_without_records_is_a_clean_error(tmp_path, capsys):
     assert leaderboard.main(["--records", str(tmp_path / "none")]) == 2
     assert capsys.readouterr().err.startswith("error: no records folder")
+
+
+def test_a_table_row_takes_the_runs_of_its_own_variant():
+    from bench.stats import runs_for_row
+    runs = pd.DataFrame({"task": ["t", "t", "t", "u"], "algo": ["a", "a", "a", "a"],
+                         "variant": ["", "budget.total_steps=5", "", ""]})
+    assert runs_for_row(runs, {"task": "t", "algo": "a"}).index.tolist() == [0, 2]
+    assert runs_for_row(runs, {"task": "t", "algo": "a", "variant": "budget.total_steps=5"}).index.tolist() == [1]
+    only_variants = runs.assign(variant="budget=smoke")   # e.g. a whole experiment at smoke budget
+    assert runs_for_row(only_variants, {"task": "t", "algo": "a"}).index.tolist() == [0, 1, 2]
+
+
+def test_experiments_list_their_sweeps():
+    from bench.reference import experiment_sweeps
+    assert experiment_sweeps("ur10_tab4_5") == []          # one sweep, from hydra.sweeper.params
+    sweeps = experiment_sweeps("wbm_tab4_5")
+    assert {"task": "kelo/navigation", "algo": "ppo,ppo_linear"} in sweeps
+    assert any(s["algo"] == "sac" and "budget.total_steps" in s for s in sweeps)
