@@ -16,7 +16,9 @@ The thesis's simulator (KeloFrankaSim) is closed; this is an open MuJoCo model b
 """
 from __future__ import annotations
 
+import copy
 import math
+from types import SimpleNamespace
 
 import mujoco
 import numpy as np
@@ -196,11 +198,9 @@ class Robot:
         self.force_adr = m.sensor_adr[m.sensor("ee_force").id]
         self.chassis = m.body("chassis").id
         self.chassis_geom = m.geom("chassis").id
-        self.table_geoms = {i for i in range(m.ngeom) if m.geom_bodyid[i] == m.body("table").id} \
-            if with_table else set()
         hand = m.body("hand").id
-        self.body_geoms = {i for i in range(m.ngeom)
-                           if m.body_rootid[m.geom_bodyid[i]] == self.chassis and m.geom_bodyid[i] != hand}
+        self.is_table = (m.geom_bodyid == m.body("table").id) if with_table else np.zeros(m.ngeom, bool)
+        self.is_body = (m.body_rootid[m.geom_bodyid] == self.chassis) & (m.geom_bodyid != hand)
         self.q0 = np.array(cfg["arm_q0"], dtype=float)
         lo, hi = np.array(FR3_LIMITS).T
         selected = cfg["arm_selected_range"]
@@ -300,12 +300,10 @@ class Robot:
     def body_touches_table(self) -> bool:
         """A contact between the table and any part of the robot but the hand (whose contacts
         the end-effector force sensor reports)."""
-        d = self.data
-        for i in range(d.ncon):
-            a, b = d.contact[i].geom1, d.contact[i].geom2
-            if (a in self.table_geoms and b in self.body_geoms) or (b in self.table_geoms and a in self.body_geoms):
-                return True
-        return False
+        contacts = self.data.contact
+        first, second = contacts.geom1, contacts.geom2
+        return bool(np.any((self.is_table[first] & self.is_body[second]) |
+                           (self.is_table[second] & self.is_body[first])))
 
     def show_target(self, xyz) -> None:
         self.model.site_pos[self.target_site] = xyz
@@ -334,10 +332,6 @@ def _scalar():
     return Unbounded(shape=(1,), dtype=torch.float32)
 
 
-def _f32(x) -> torch.Tensor:
-    return torch.as_tensor(np.asarray(x, dtype=np.float32).reshape(-1))
-
-
 class KeloEnv(EnvBase):
     """What the three tasks share: the robot, the episode clock, the evaluation cases, the done
     flags, resume. A subclass samples its episodes, applies an action and scores the result.
@@ -358,6 +352,7 @@ class KeloEnv(EnvBase):
         self.max_steps = int(cfg["eval_max_episode_steps"] if evaluation else cfg["max_episode_steps"])
         self.cases = list((cfg.get("eval_cases") or {}).items()) if evaluation else []
         self._cursor = 0
+        self.ep = SimpleNamespace()
         self.observation_spec = Composite(
             success=_flag(), collision=_flag(), case=Categorical(max(len(self.cases), 1), shape=(1,), dtype=torch.int64),
             episode_step=Unbounded(shape=(1,), dtype=torch.int64), trace=_vector(len(self.trace_columns)),
@@ -399,48 +394,52 @@ class KeloEnv(EnvBase):
         return seed
 
     def _reset(self, tensordict=None, **kwargs):
-        self.case_index = self._cursor % len(self.cases) if self.cases else 0
+        # The episode's state lives in a plain namespace: an attribute write on the env (an
+        # nn.Module) costs ~20 us, a third of a step's overhead when made per step.
+        self.ep = SimpleNamespace(case_index=self._cursor % len(self.cases) if self.cases else 0,
+                                  t=0, success=False, collision=False)
         self._cursor += 1
-        self.t, self.success, self.collision = 0, False, False
-        self._start_episode(self.cases[self.case_index][1] if self.cases else None)
+        self._start_episode(self.cases[self.ep.case_index][1] if self.cases else None)
         return self._tensordict(reward=None, terminated=False)
 
     def _step(self, tensordict):
         self._apply(tensordict["action"].numpy())
         self.robot.step()
-        self.t += 1
-        reward, self.success, self.collision, terminated = self._score()
+        self.ep.t += 1
+        reward, self.ep.success, self.ep.collision, terminated = self._score()
         return self._tensordict(reward=reward, terminated=terminated)
 
     def _tensordict(self, reward, terminated: bool) -> TensorDict:
-        truncated = not terminated and self.t >= self.max_steps
-        out = {key: _f32(value) for key, value in self._observation().items()}
+        ep = self.ep
+        truncated = not terminated and ep.t >= self.max_steps
+        values = self._observation()
         xy, _ = self.robot.base_pose()
-        out["trace"] = _f32(np.concatenate([xy, self.robot.ee(), self._goal()]))
-        out.update(success=torch.tensor([self.success]), collision=torch.tensor([self.collision]),
-                   case=torch.tensor([self.case_index]), episode_step=torch.tensor([self.t]),
-                   done=torch.tensor([terminated or truncated]), terminated=torch.tensor([terminated]),
-                   truncated=torch.tensor([truncated]))
+        values["trace"] = np.concatenate([xy, self.robot.ee(), self._goal()])
         if reward is not None:
-            out["reward"] = torch.tensor([reward], dtype=torch.float32)
-        return TensorDict(out, batch_size=[])
+            values["reward"] = reward
+        # One float buffer, one bool and one int tensor, split into per-key views: a tensor per
+        # key would cost more than the rest of the step's bookkeeping.
+        arrays = [np.asarray(value, dtype=np.float32).reshape(-1) for value in values.values()]
+        floats = torch.from_numpy(np.concatenate(arrays)).split([a.size for a in arrays])
+        flags = torch.tensor([ep.success, ep.collision, terminated or truncated, terminated, truncated]).split(1)
+        counters = torch.tensor([ep.case_index, ep.t]).split(1)
+        return TensorDict({**dict(zip(values, floats)),
+                           **dict(zip(("success", "collision", "done", "terminated", "truncated"), flags)),
+                           "case": counters[0], "episode_step": counters[1]}, batch_size=[])
 
     @property
     def case_names(self) -> list[str]:
         return [name for name, _ in self.cases]
 
     # --------------------------------------------------------------------------------- resume
-    _STATE: tuple[str, ...] = ("t", "success", "collision", "case_index")
-
     def get_state(self) -> dict:
         return {"rng": self.rng.bit_generator.state, "cursor": self._cursor, "robot": self.robot.get_state(),
-                **{key: getattr(self, key) for key in self._STATE}}
+                "episode": copy.deepcopy(vars(self.ep))}
 
     def set_state(self, state: dict) -> None:
         self.rng.bit_generator.state = state["rng"]
         self._cursor = state["cursor"]
-        for key in self._STATE:
-            setattr(self, key, state[key])
+        self.ep = SimpleNamespace(**copy.deepcopy(state["episode"]))
         self.robot.set_state(state["robot"])
         self._restored()
 
@@ -463,7 +462,6 @@ class NavigationEnv(KeloEnv):
 
     uses_table = False
     metrics = ("peak_deviation", "time_to_goal", "trajectory_length", "final_distance")
-    _STATE = KeloEnv._STATE + ("goal", "start", "previous_distance", "peak", "length", "last_xy")
 
     def _observation_specs(self):
         return {"observation": _vector(5)}
@@ -477,20 +475,20 @@ class NavigationEnv(KeloEnv):
         if case is None:
             yaw = float(self.rng.uniform(-np.pi, np.pi))
             bearing = float(self.rng.uniform(-np.pi, np.pi))
-            self.start = np.zeros(2)
-            self.goal = self.cfg["goal_distance"] * np.array([np.cos(bearing), np.sin(bearing)])
+            self.ep.start = np.zeros(2)
+            self.ep.goal = self.cfg["goal_distance"] * np.array([np.cos(bearing), np.sin(bearing)])
         else:
-            yaw, self.start, self.goal = 0.0, np.zeros(2), np.array(case, dtype=float)
-        self.robot.reset(self.start, yaw)
-        self.robot.show_target([*self.goal, 0.01])
-        self.previous_distance = float(np.linalg.norm(self.goal - self.start))
-        self.peak, self.length, self.last_xy = 0.0, 0.0, self.start.copy()
+            yaw, self.ep.start, self.ep.goal = 0.0, np.zeros(2), np.array(case, dtype=float)
+        self.robot.reset(self.ep.start, yaw)
+        self.robot.show_target([*self.ep.goal, 0.01])
+        self.ep.previous_distance = float(np.linalg.norm(self.ep.goal - self.ep.start))
+        self.ep.peak, self.ep.length, self.ep.last_xy = 0.0, 0.0, self.ep.start.copy()
 
     def _restored(self):
-        self.robot.show_target([*self.goal, 0.01])
+        self.robot.show_target([*self.ep.goal, 0.01])
 
     def _goal(self):
-        return np.array([*self.goal, 0.0])
+        return np.array([*self.ep.goal, 0.0])
 
     def _apply(self, action):
         self.robot.command_base(action)
@@ -499,27 +497,27 @@ class NavigationEnv(KeloEnv):
     def _score(self):
         rew = self.cfg["reward"]
         xy, _ = self.robot.base_pose()
-        distance = float(np.linalg.norm(self.goal - xy))
-        line = self.goal - self.start
-        offset = xy - self.start
-        self.peak = max(self.peak, abs(line[0] * offset[1] - line[1] * offset[0]) / np.linalg.norm(line))
-        self.length += float(np.linalg.norm(xy - self.last_xy))
-        self.last_xy = xy
+        distance = float(np.linalg.norm(self.ep.goal - xy))
+        line = self.ep.goal - self.ep.start
+        offset = xy - self.ep.start
+        self.ep.peak = max(self.ep.peak, abs(line[0] * offset[1] - line[1] * offset[0]) / np.linalg.norm(line))
+        self.ep.length += float(np.linalg.norm(xy - self.ep.last_xy))
+        self.ep.last_xy = xy
         success = distance <= rew["goal_radius"]
         wander = distance > rew["look_ahead"]
         reward = _case_reward(((success, rew["goal_reward"]), (wander, rew["wander_penalty"])),
-                              self.previous_distance, distance)
-        self.previous_distance = distance
+                              self.ep.previous_distance, distance)
+        self.ep.previous_distance = distance
         return reward, success, False, success or wander
 
     def _observation(self):
         xy, yaw = self.robot.base_pose()
-        to_goal = self.goal - xy
+        to_goal = self.ep.goal - xy
         heading = wrap_angle(math.atan2(to_goal[1], to_goal[0]) - yaw)
         obs = np.concatenate([[np.linalg.norm(to_goal) / self.cfg["reward"]["look_ahead"], heading],
                               self.robot.base_twist()])
-        return {"observation": obs, "peak_deviation": self.peak, "time_to_goal": self.t * self.robot.dt,
-                "trajectory_length": self.length, "final_distance": np.linalg.norm(to_goal)}
+        return {"observation": obs, "peak_deviation": self.ep.peak, "time_to_goal": self.ep.t * self.robot.dt,
+                "trajectory_length": self.ep.length, "final_distance": np.linalg.norm(to_goal)}
 
 
 def arm_action(index: int) -> np.ndarray:
@@ -540,20 +538,20 @@ class _ArmTarget:
         return np.array([mount + radius * np.cos(bearing), radius * np.sin(bearing), t["height"]])
 
     def _ee_distance(self) -> float:
-        return float(np.linalg.norm(self.robot.ee() - self.target))
+        return float(np.linalg.norm(self.robot.ee() - self.ep.target))
 
     def _goal(self):
-        return self.target
+        return self.ep.target
 
     def _manipulation_reward(self) -> tuple[float, bool, bool]:
         """Eq. (9): (reward, reached, collided)."""
         rew = self.cfg["reward"]
         distance = self._ee_distance()
-        self.min_distance = min(self.min_distance, distance)
+        self.ep.min_distance = min(self.ep.min_distance, distance)
         reached, collided = distance < rew["target_radius"], self.robot.ee_force() > rew["collision_force"]
         reward = _case_reward(((reached, rew["target_reward"]), (collided, rew["collision_penalty"])),
-                              self.previous_ee_distance, distance)
-        self.previous_ee_distance = distance
+                              self.ep.previous_ee_distance, distance)
+        self.ep.previous_ee_distance = distance
         return reward, reached, collided
 
 
@@ -563,7 +561,6 @@ class ManipulationEnv(_ArmTarget, KeloEnv):
     Metrics of Table VII: reached within `success_radius` (0.035 m), collision, final error."""
 
     metrics = ("reached", "final_error")
-    _STATE = KeloEnv._STATE + ("target", "previous_ee_distance", "min_distance")
 
     def _observation_specs(self):
         return {"observation": _vector(12)}
@@ -573,12 +570,12 @@ class ManipulationEnv(_ArmTarget, KeloEnv):
 
     def _start_episode(self, case):
         self.robot.reset(np.zeros(2), 0.0)
-        self.target = np.array(case, dtype=float) if case is not None else self._sample_target()
-        self.robot.show_target(self.target)
-        self.previous_ee_distance = self.min_distance = self._ee_distance()
+        self.ep.target = np.array(case, dtype=float) if case is not None else self._sample_target()
+        self.robot.show_target(self.ep.target)
+        self.ep.previous_ee_distance = self.ep.min_distance = self._ee_distance()
 
     def _restored(self):
-        self.robot.show_target(self.target)
+        self.robot.show_target(self.ep.target)
 
     def _apply(self, action):
         self.robot.command_base(np.zeros(len(self.robot.base_ctrl)))
@@ -589,8 +586,8 @@ class ManipulationEnv(_ArmTarget, KeloEnv):
         return reward, reached, collided, reached or collided
 
     def _observation(self):
-        return {"observation": np.concatenate([self.robot.arm_q(), self.robot.ee(), self.target[:2]]),
-                "reached": float(self.min_distance <= self.cfg["reward"]["success_radius"]),
+        return {"observation": np.concatenate([self.robot.arm_q(), self.robot.ee(), self.ep.target[:2]]),
+                "reached": float(self.ep.min_distance <= self.cfg["reward"]["success_radius"]),
                 "final_error": self._ee_distance()}
 
 
@@ -607,8 +604,6 @@ class WholeBodyEnv(_ArmTarget, KeloEnv):
     """
 
     metrics = ("reached", "final_error", "ee_trajectory_length")
-    _STATE = KeloEnv._STATE + ("target", "previous_ee_distance", "min_distance", "previous_base_distance",
-                               "ee_length", "last_ee", "reward_nav", "reward_man")
 
     def _observation_specs(self):
         return {"observation": _vector(17), "obs_high": _vector(10), "obs_nav": _vector(5),
@@ -619,27 +614,27 @@ class WholeBodyEnv(_ArmTarget, KeloEnv):
 
     def _start_episode(self, case):
         start = self.cfg["start"]
-        self.target = self._sample_target()
+        self.ep.target = self._sample_target()
         if case is None:   # anywhere within `max_distance` of the table edge, facing it roughly
             behind = self.rng.uniform(0.0, start["max_distance"])
             front = self.cfg["geometry"]["table"]["x"] - self.cfg["geometry"]["chassis_size"][0] - start["clearance"]
             xy = np.array([front - behind, self.rng.uniform(-start["lateral"], start["lateral"])])
             yaw = self.rng.uniform(-start["yaw"], start["yaw"])
         else:              # evaluation: the base `case` metres behind the target, facing it
-            xy, yaw = self.target[:2] - np.array([float(case), 0.0]), 0.0
+            xy, yaw = self.ep.target[:2] - np.array([float(case), 0.0]), 0.0
         self.robot.reset(xy, yaw)
-        self.robot.show_target(self.target)
-        self.previous_ee_distance = self.min_distance = self._ee_distance()
-        self.previous_base_distance = self._base_distance()
-        self.ee_length, self.last_ee = 0.0, self.robot.ee()
-        self.reward_nav = self.reward_man = 0.0
+        self.robot.show_target(self.ep.target)
+        self.ep.previous_ee_distance = self.ep.min_distance = self._ee_distance()
+        self.ep.previous_base_distance = self._base_distance()
+        self.ep.ee_length, self.ep.last_ee = 0.0, self.robot.ee()
+        self.ep.reward_nav = self.ep.reward_man = 0.0
 
     def _restored(self):
-        self.robot.show_target(self.target)
+        self.robot.show_target(self.ep.target)
 
     def _base_distance(self) -> float:
         xy, _ = self.robot.base_pose()
-        return float(np.linalg.norm(self.target[:2] - xy))
+        return float(np.linalg.norm(self.ep.target[:2] - xy))
 
     def _apply(self, action):
         self.robot.command_base(action[:3])
@@ -647,24 +642,24 @@ class WholeBodyEnv(_ArmTarget, KeloEnv):
 
     def _score(self):
         rew = self.cfg["reward"]
-        self.reward_man, reached, ee_collided = self._manipulation_reward()
+        self.ep.reward_man, reached, ee_collided = self._manipulation_reward()
         base_distance = self._base_distance()
         base_collided = self.robot.body_touches_table()
         wander = base_distance > rew["wander_distance"]
-        self.reward_nav = _case_reward(((base_collided, rew["collision_penalty"]),   # eq. (12)
+        self.ep.reward_nav = _case_reward(((base_collided, rew["collision_penalty"]),   # eq. (12)
                                         (wander, rew["wander_penalty"])),
-                                       self.previous_base_distance, base_distance)
-        self.previous_base_distance = base_distance
+                                       self.ep.previous_base_distance, base_distance)
+        self.ep.previous_base_distance = base_distance
         ee = self.robot.ee()
-        self.ee_length += float(np.linalg.norm(ee - self.last_ee))
-        self.last_ee = ee
+        self.ep.ee_length += float(np.linalg.norm(ee - self.ep.last_ee))
+        self.ep.last_ee = ee
         penalty = rew["collision_penalty"] if base_collided and not ee_collided else \
             rew["wander_penalty"] if wander else 0.0
         collided = ee_collided or base_collided
-        return self.reward_man + penalty, reached, collided, reached or collided or wander
+        return self.ep.reward_man + penalty, reached, collided, reached or collided or wander
 
     def _observation(self):
-        robot, target = self.robot, self.target
+        robot, target = self.robot, self.ep.target
         xy, yaw = robot.base_pose()
         twist, ee, q = robot.base_twist(), robot.ee(), robot.arm_q()
         to_target = target[:2] - xy
@@ -675,9 +670,9 @@ class WholeBodyEnv(_ArmTarget, KeloEnv):
         ee_base = np.concatenate([to_base_frame(ee[:2], xy, yaw), ee[2:]])
         obs_man = np.concatenate([q, ee_base, to_base_frame(target[:2], xy, yaw)])
         return {"observation": np.concatenate([obs_high, q]), "obs_high": obs_high, "obs_nav": obs_nav,
-                "obs_man": obs_man, "reward_nav": self.reward_nav, "reward_man": self.reward_man,
-                "reached": float(self.min_distance <= self.cfg["reward"]["success_radius"]),
-                "final_error": self._ee_distance(), "ee_trajectory_length": self.ee_length}
+                "obs_man": obs_man, "reward_nav": self.ep.reward_nav, "reward_man": self.ep.reward_man,
+                "reached": float(self.ep.min_distance <= self.cfg["reward"]["success_radius"]),
+                "final_error": self._ee_distance(), "ee_trajectory_length": self.ep.ee_length}
 
 
 ENVS = {"navigation": NavigationEnv, "navigation_active4": NavigationEnv, "navigation_active8": NavigationEnv,

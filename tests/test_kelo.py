@@ -103,13 +103,13 @@ def _place_base(env, xy, yaw=0.0):
 def test_navigation_reward_is_eq_7():
     env = make("navigation")
     env.reset()
-    env.goal, env.start = np.array([3.0, 0.0]), np.zeros(2)
+    env.ep.goal, env.ep.start = np.array([3.0, 0.0]), np.zeros(2)
     for xy, previous, expected, done in (([1.0, 0.0], 2.5, 0.5, False),      # G(d_t-1, d_t)
                                          ([0.5, 0.0], 2.0, -0.5, False),
                                          ([2.99, 0.0], 0.5, 20.0, True),     # within 0.02 m
                                          ([-7.5, 0.0], 10.4, -20.0, True)):  # beyond d_LA = 10 m
         _place_base(env, xy)
-        env.previous_distance = previous
+        env.ep.previous_distance = previous
         reward, success, _, terminated = env._score()
         assert reward == pytest.approx(expected, abs=1e-6)
         assert terminated == done and success == (expected == 20.0)
@@ -122,8 +122,8 @@ def test_manipulation_reward_is_eq_9():
     for offset, previous, expected, done in ((0.2, 0.25, 0.05, False),
                                              (0.3, 0.25, -0.05, False),
                                              (0.005, 0.1, 100.0, True)):      # within 0.01 m
-        env.target = ee + np.array([0.0, offset, 0.0])
-        env.previous_ee_distance = env.min_distance = previous
+        env.ep.target = ee + np.array([0.0, offset, 0.0])
+        env.ep.previous_ee_distance = env.ep.min_distance = previous
         reward, success, collision, terminated = env._score()
         assert reward == pytest.approx(expected, abs=1e-6)
         assert terminated == done and not collision
@@ -132,16 +132,16 @@ def test_manipulation_reward_is_eq_9():
 def test_whole_body_navigation_reward_is_eq_12_and_observations_are_in_the_base_frame():
     env = make("whole_body")
     env.reset()
-    target = env.target.copy()
+    target = env.ep.target.copy()
     reward_cfg = env.cfg["reward"]
     _place_base(env, target[:2] - [2.0, 0.0])
-    env.previous_base_distance = 2.5
-    env.previous_ee_distance = env._ee_distance()
+    env.ep.previous_base_distance = 2.5
+    env.ep.previous_ee_distance = env._ee_distance()
     env._score()
-    assert env.reward_nav == pytest.approx(0.5, abs=1e-6)
+    assert env.ep.reward_nav == pytest.approx(0.5, abs=1e-6)
     _place_base(env, target[:2] - [reward_cfg["wander_distance"] + 0.5, 0.0])
     *_, terminated = env._score()
-    assert env.reward_nav == reward_cfg["wander_penalty"] and terminated
+    assert env.ep.reward_nav == reward_cfg["wander_penalty"] and terminated
     # The chassis against the table edge: eq. (12)'s collision.
     edge = env.cfg["geometry"]["table"]["x"]
     _place_base(env, [edge - env.cfg["geometry"]["chassis_size"][0] + 0.01, 1.0])
@@ -150,7 +150,7 @@ def test_whole_body_navigation_reward_is_eq_12_and_observations_are_in_the_base_
         env.robot.command_arm(np.zeros(3))
         env.robot.step()
     _, _, collision, terminated = env._score()
-    assert env.reward_nav == reward_cfg["collision_penalty"] and collision and terminated
+    assert env.ep.reward_nav == reward_cfg["collision_penalty"] and collision and terminated
     # Eq. (10): target and end effector in the base frame.
     _place_base(env, [-1.0, 0.5], yaw=np.pi / 2)
     obs = env._observation()
@@ -181,7 +181,7 @@ def test_a_scripted_arm_reaches_every_target_and_a_random_one_does_not(task):
     reached = 0
     for _ in range(5):
         td = env.reset()
-        goal = _joint_ik(env.robot, env.target)
+        goal = _joint_ik(env.robot, env.ep.target)
         while not td["done"]:
             error = goal - env.robot.arm_q()[list(MOVED_JOINTS)]
             digits = np.where(np.abs(error) > 0.003, np.sign(error), 0).astype(int) + 1
