@@ -97,16 +97,25 @@ def _dm_steps(env, n: int):
     return run
 
 
-def p1_rows(steps: int, rounds: int) -> list[Row]:
-    import gymnasium
-    import mujoco
-    from dm_control import suite
+P1_FAMILIES = ("ur10", "dmc", "gym", "kelo")
 
+
+def p1_rows(steps: int, rounds: int, families=P1_FAMILIES) -> list[Row]:
     import tasks
-    from tasks.dmc import ActionRepeat
     rows = []
+    if "ur10" in families:
+        rows.append(_ur10_row(tasks, steps, rounds))
+    if "dmc" in families:
+        rows += [_dmc_row(tasks, obs, n, rounds) for obs, n in (("state", steps), ("fixed", steps // 4))]
+    if "gym" in families:
+        rows.append(_gym_row(tasks, steps, rounds))
+    if "kelo" in families:
+        rows += [_kelo_row(tasks, task, steps, rounds) for task in ("navigation", "manipulation", "whole_body")]
+    return rows
 
-    # UR10: each step sets the joints and runs MuJoCo's forward pass with contacts (ArmModel.pose).
+
+def _ur10_row(tasks, steps, rounds) -> Row:
+    """Each step sets the joints and runs MuJoCo's forward pass with contacts (ArmModel.pose)."""
     ur10 = tasks.make(_cfg("task=ur10/reach_continuous").task, seed=0)
     rng = np.random.default_rng(0)
     angles = [ur10.q_low + rng.random(4) * (ur10.q_high - ur10.q_low) for _ in range(steps)]
@@ -114,27 +123,31 @@ def p1_rows(steps: int, rounds: int) -> list[Row]:
     def ur10_raw():
         for q in angles:
             ur10.arm.pose(q)
-    rows.append(adapter_row("ur10", "ur10/reach_continuous", "state", "mujoco mj_forward",
-                            ur10_raw, _ours(ur10, steps), steps, rounds))
+    return adapter_row("ur10", "ur10/reach_continuous", "state", "mujoco mj_forward",
+                       ur10_raw, _ours(ur10, steps), steps, rounds)
 
-    # DMC: dm_control's own env (with the same action repeat) vs ours, from state and from pixels
-    # (one 84x84 frame per agent step, under the task's render profile).
+
+def _dmc_row(tasks, obs, n, rounds) -> Row:
+    """dm_control's own env (with the same action repeat) vs ours, from state or from pixels (one
+    84x84 frame per agent step, under the task's render profile)."""
+    from dm_control import suite
     from dm_control.suite.wrappers import pixels
 
     from tasks import render
-    for obs, n in (("state", steps), ("fixed", steps // 4)):
-        cfg = _cfg("task=dmc/cartpole_swingup", f"task.obs={obs}").task
-        raw = ActionRepeat(suite.load("cartpole", "swingup", task_kwargs={"random": 0}),
-                           int(cfg.action_repeat))
-        if obs == "fixed":
-            render.apply_to_model(raw.physics.model.ptr, cfg.render, int(cfg.image_size))
-            raw = pixels.Wrapper(raw, pixels_only=True, render_kwargs={
-                "height": cfg.image_size, "width": cfg.image_size, "camera_id": 0,
-                "render_flag_overrides": render.render_flag_overrides(cfg.render)})
-        rows.append(adapter_row("dmc", "dmc/cartpole_swingup", obs, "dm_control env.step",
-                                _dm_steps(raw, n), _ours(tasks.make(cfg, seed=0), n), n, rounds))
+    from tasks.dmc import ActionRepeat
+    cfg = _cfg("task=dmc/cartpole_swingup", f"task.obs={obs}").task
+    raw = ActionRepeat(suite.load("cartpole", "swingup", task_kwargs={"random": 0}), int(cfg.action_repeat))
+    if obs == "fixed":
+        render.apply_to_model(raw.physics.model.ptr, cfg.render, int(cfg.image_size))
+        raw = pixels.Wrapper(raw, pixels_only=True, render_kwargs={
+            "height": cfg.image_size, "width": cfg.image_size, "camera_id": 0,
+            "render_flag_overrides": render.render_flag_overrides(cfg.render)})
+    return adapter_row("dmc", "dmc/cartpole_swingup", obs, "dm_control env.step",
+                       _dm_steps(raw, n), _ours(tasks.make(cfg, seed=0), n), n, rounds)
 
-    # gymnasium MuJoCo
+
+def _gym_row(tasks, steps, rounds) -> Row:
+    import gymnasium
     cfg = _cfg("task=gym/half_cheetah").task
     gym_env = gymnasium.make(cfg.env_id)
     gym_env.reset(seed=0)
@@ -144,23 +157,24 @@ def p1_rows(steps: int, rounds: int) -> list[Row]:
             _, _, terminated, truncated, _ = gym_env.step(gym_env.action_space.sample())
             if terminated or truncated:
                 gym_env.reset()
-    rows.append(adapter_row("gym", "gym/half_cheetah", "state", "gymnasium env.step",
-                            gym_raw, _ours(tasks.make(cfg, seed=0), steps), steps, rounds))
+    return adapter_row("gym", "gym/half_cheetah", "state", "gymnasium env.step",
+                       gym_raw, _ours(tasks.make(cfg, seed=0), steps), steps, rounds)
 
-    # KELO + Franka: MuJoCo's own stepping of the same model (one agent step = 10 physics steps of
-    # 1 ms under random controls) vs our env with its observations, rewards and metrics.
-    for task in ("navigation", "manipulation", "whole_body"):
-        env = tasks.make(_cfg(f"task=kelo/{task}").task, seed=0)
-        env.reset()
-        model, data = env.robot.model, mujoco.MjData(env.robot.model)
-        data.qpos[:], data.ctrl[:] = env.robot.data.qpos, env.robot.data.ctrl
 
-        def kelo_raw(model=model, data=data, substeps=env.robot.substeps):
-            for _ in range(steps):
-                mujoco.mj_step(model, data, nstep=substeps)
-        rows.append(adapter_row("kelo", f"kelo/{task}", "state", "mujoco mj_step x10",
-                                kelo_raw, _ours(env, steps), steps, rounds))
-    return rows
+def _kelo_row(tasks, task, steps, rounds) -> Row:
+    """MuJoCo's own stepping of the same model (an agent step is 10 physics steps of 1 ms) vs our
+    env with its observations, rewards and metrics."""
+    import mujoco
+    env = tasks.make(_cfg(f"task=kelo/{task}").task, seed=0)
+    env.reset()
+    model, data = env.robot.model, mujoco.MjData(env.robot.model)
+    data.qpos[:], data.ctrl[:] = env.robot.data.qpos, env.robot.data.ctrl
+
+    def kelo_raw():
+        for _ in range(steps):
+            mujoco.mj_step(model, data, nstep=env.robot.substeps)
+    return adapter_row("kelo", f"kelo/{task}", "state", "mujoco mj_step x10",
+                       kelo_raw, _ours(env, steps), steps, rounds)
 
 
 def adapter_row(family, task, item, baseline_name, baseline, ours, work, rounds) -> Row:
@@ -313,9 +327,14 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="a short run (< 2 min), noisy figures")
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "results")
     parser.add_argument("--threads", type=int, default=os.cpu_count())
+    parser.add_argument("--p1-family", choices=P1_FAMILIES,
+                        help="measure only this family's P1 rows and replace them in OUT/perf.csv")
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
-    if args.quick:
+    if args.p1_family:
+        rows, sac = p1_rows(steps=200 if args.quick else 2000, rounds=2 if args.quick else 5,
+                            families=(args.p1_family,)), None
+    elif args.quick:
         rows = (p1_rows(steps=200, rounds=2) + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1])
                 + [p3_drqv2_row(updates=1, rounds=1)])
         sac = p3_sac_row(steps=50, learning_starts=300)
@@ -325,6 +344,10 @@ def main(argv=None) -> int:
         sac = p3_sac_row(steps=1000, learning_starts=1000)
     rows += [sac] if sac else []
     frame = to_frame(rows)
+    if args.p1_family and (args.out / "perf.csv").exists():
+        kept = pd.read_csv(args.out / "perf.csv")
+        kept = kept[~((kept.check == "P1") & (kept.family == args.p1_family))]
+        frame = pd.concat([kept, frame], ignore_index=True)
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write(args.out / "perf.csv", frame.to_csv(index=False))
     atomic_write(args.out / "perf.md", to_markdown(frame, args.quick))

@@ -18,12 +18,13 @@ hydra:
     params:
       seed: 0,1
 
-# One Hydra sweep is a cartesian product; these are the thesis's seven settings. SAC runs at a
-# third of PPO's steps: it updates every step and is ~5x slower per step here.
+# One Hydra sweep is a cartesian product; these are the thesis's seven settings. On 2 cores the
+# active-wheel settings (which failed in the thesis) and SAC get one seed, and SAC 40% of PPO's
+# steps: it updates every step and is several times slower per step here.
 sweeps:
   - {task: kelo/navigation, algo: "ppo,ppo_linear"}
-  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear"}
-  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000}
+  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: 0}
+  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000, seed: 0}
 
 table:
   - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: return_mean,

@@ -16,7 +16,7 @@ hydra:
   sweeper:
     params:
       task: kelo/whole_body
-      seed: 0,1,2
+      seed: 0
 
 sweeps:
   - {algo: hrl_pretrained,
