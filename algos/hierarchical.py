@@ -26,7 +26,7 @@ from omegaconf import OmegaConf
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 
-from algos import Algorithm, AlgoConfigError
+from algos import AlgoConfigError, Algorithm
 from algos.ppo import PPO
 from bench.record import RunRecord
 

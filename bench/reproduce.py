@@ -18,8 +18,15 @@ import pandas as pd
 
 from bench import leaderboard, plots
 from bench.record import RECORD_FILES, atomic_write
-from bench.reference import (PROJECT_ROOT, experiment_sweeps, experiment_tables, load_paper_table,
-                             paper_spread, paper_value, verdict)
+from bench.reference import (
+    PROJECT_ROOT,
+    experiment_sweeps,
+    experiment_tables,
+    load_paper_table,
+    paper_spread,
+    paper_value,
+    verdict,
+)
 from bench.stats import estimate, load_runs, runs_for_row, table_row_values
 
 

@@ -9,8 +9,8 @@ from torchrl.envs.utils import check_env_specs
 import algos
 import tasks
 from algos.hierarchical import arm_command
-from tasks.kelo_fr3 import MOVED_JOINTS, BASE_CONTROLS, arm_action, build_mjcf, to_base_frame
-from tests.conftest import compose_cfg
+from tasks.kelo_fr3 import BASE_CONTROLS, MOVED_JOINTS, arm_action, build_mjcf, to_base_frame
+from tests.conftest import compose_cfg, run_cli
 
 
 def make(task, *overrides, evaluation=False, seed=0):
@@ -29,19 +29,13 @@ def test_the_model_compiles_in_every_control_mode(base_control, arm_control):
 
 @pytest.mark.parametrize("task", ["navigation", "navigation_active8", "manipulation", "whole_body"])
 def test_specs_and_seeded_resets(task):
-    env = make(task)
-    check_env_specs(env)
-    first = make(task, seed=3).rollout(20)
-    again = make(task, seed=3).rollout(20, policy=None)
-    assert first["observation"].shape[0] == 20
-    # Random actions come from torch's generator; re-seed it so both rollouts act alike.
-    torch.manual_seed(0)
-    a = make(task, seed=3).rollout(20)
-    torch.manual_seed(0)
-    b = make(task, seed=3).rollout(20)
-    assert torch.equal(a["next", "observation"], b["next", "observation"])
-    assert not torch.equal(first[0]["observation"], make(task, seed=4).reset()["observation"]) or \
-        task.startswith("navigation")  # navigation's first observation is the same at every goal
+    check_env_specs(make(task))
+    rollouts = []
+    for _ in range(2):
+        torch.manual_seed(0)               # random actions come from torch's generator
+        rollouts.append(make(task, seed=3).rollout(20))
+    assert torch.equal(rollouts[0]["next", "observation"], rollouts[1]["next", "observation"])
+    assert not torch.equal(make(task, seed=3).reset()["observation"], make(task, seed=4).reset()["observation"])
 
 
 @pytest.mark.parametrize("twist", [(1.0, 0.0, 0.0), (0.0, -0.6, 0.0), (0.5, 0.5, 0.0), (0.0, 0.0, 0.8)])
@@ -124,7 +118,7 @@ def test_manipulation_reward_is_eq_9():
                                              (0.005, 0.1, 100.0, True)):      # within 0.01 m
         env.ep.target = ee + np.array([0.0, offset, 0.0])
         env.ep.previous_ee_distance = env.ep.min_distance = previous
-        reward, success, collision, terminated = env._score()
+        reward, _, collision, terminated = env._score()
         assert reward == pytest.approx(expected, abs=1e-6)
         assert terminated == done and not collision
 
@@ -234,3 +228,22 @@ def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_shar
     torch.testing.assert_close(high["next", "observation"][0], batch["obs_high"][20])
     assert algo._open_option is not None   # carried into the next update
     assert all(np.isfinite(list(algo.update(batch).values())))
+
+
+def test_pretrained_hierarchy_runs_over_finished_low_level_runs(tmp_path):
+    for task in ("navigation", "manipulation"):
+        done = run_cli("bench.train", f"task=kelo/{task}", "algo=ppo", "budget=smoke", "progress=false",
+                       f"hydra.run.dir={tmp_path / task}")
+        assert done.returncode == 0, done.stderr[-2000:]
+    run = tmp_path / "whole_body"
+    result = run_cli("bench.train", "task=kelo/whole_body", "algo=hrl_pretrained", "budget=smoke",
+                     "progress=false", f"algo.nav_run={tmp_path / 'navigation'}",
+                     f"algo.man_run={tmp_path / 'manipulation'}", f"hydra.run.dir={run}")
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert '"status": "completed"' in (run / "summary.json").read_text()
+    assert (run / "trajectories.csv").exists()
+    # The frozen low levels are the finished runs' policies, unchanged by the high level's training.
+    trained = torch.load(run / "checkpoint" / "state.pt", weights_only=False)["algo"]
+    source = torch.load(tmp_path / "navigation" / "checkpoint" / "state.pt", weights_only=False)["algo"]
+    for key, value in source["loss"].items():
+        torch.testing.assert_close(trained["nav"]["loss"][key], value)
