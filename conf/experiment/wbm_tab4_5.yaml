@@ -26,6 +26,9 @@ sweeps:
   - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: 0}
   - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000, seed: 0}
 
+# Our return is the final deterministic evaluation on Table V's four goals (5, 5, 5.94 and 5.94 m
+# away: at most 25, 25, 25.94, 25.94 with the +20 goal bonus); the thesis's Table IV return is its
+# training average on 6 m goals (at most 26). Read the rows as "reaches the goal or not".
 table:
   - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: return_mean,
      paper: {source: wbm_thesis, table: IV, method: PPO-tanh passive, task: navigation, metric: average_return}}
