@@ -61,7 +61,7 @@ logger:
   name: csv
 name: drqv2_dmc_cpu
 seed: 0
-threads: 2
+threads: 1
 num_envs: 1
 progress: false
 table:
