@@ -46,7 +46,7 @@ def config_changes(old: DictConfig, new: DictConfig, prefix: str = "") -> list[s
 
 
 # Settings of the machine or of reporting, not of the run: a run may resume with others (threads).
-RESOURCE_KEYS = ("progress", "threads", "table")  # table: how results are reported
+RESOURCE_KEYS = ("progress", "threads", "table", "sweeps")  # table, sweeps: how results are reported and scheduled
 
 
 @hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
