@@ -100,6 +100,8 @@ class Hierarchical(Algorithm):
     def act(self, td: TensorDictBase, explore: bool) -> TensorDictBase:
         steps_left = td.get("hrl_steps_left", None)
         decide = steps_left is None or bool(td["episode_step"].item() == 0) or int(steps_left) <= 0
+        # Every level acts at every step, the unused ones too: each step's tensordict then holds the
+        # same keys, so the runner can stack the batch (three 2 x 64 MLPs cost less than a physics step).
         levels = {}
         for key, learner in (("hrl_high", self.high), ("hrl_nav", self.nav), ("hrl_man", self.man)):
             frozen = self.pretrained and learner is not self.high

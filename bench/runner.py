@@ -72,6 +72,7 @@ def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int,
     also get each metric per case, as `<metric>@<case>`. Tasks with a per-step `trace` (positions,
     named by `env.trace_columns`) append one row per step to `traces` when it is given."""
     env.set_seed(seed)
+    names = getattr(env, "case_names", None) or []
     episodes = []
     for _ in range(n_episodes):
         with torch.no_grad():
@@ -85,7 +86,6 @@ def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int,
                    **{key: float(last[key].float().mean()) for key in metric_keys}}
         episode["case"] = int(last["case"]) if "case" in last.keys() else 0
         if traces is not None and "trace" in last.keys():
-            names = getattr(env, "case_names", None) or []
             path = trajectory["next", "trace"].tolist()
             for step, values in enumerate(path, start=1):
                 if step % TRACE_EVERY and step != len(path):
@@ -99,7 +99,6 @@ def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int,
            "return_std": float(np.std([e["return_mean"] for e in episodes])),
            "success_rate": mean.pop("success_rate"), "ep_len_mean": mean.pop("ep_len_mean"),
            "n_episodes": n_episodes, **mean}
-    names = getattr(env, "case_names", None) or []
     for index, name in enumerate(names if len(names) > 1 else []):
         of_case = [e for e in episodes if e["case"] == index]
         for key in keys if of_case else []:

@@ -54,9 +54,10 @@ ARM_LINK_RADIUS = 0.06
 FR3_LIMITS = ((-2.7437, 2.7437), (-1.7837, 1.7837), (-2.9007, 2.9007), (-3.0421, -0.1518),
               (-2.8065, 2.8065), (0.5445, 4.5169), (-3.0159, 3.0159))
 MOVED_JOINTS = (0, 1, 3)   # joints 1, 2 and 4 (§IV-C)
+HELD_JOINTS = [j for j in range(7) if j not in MOVED_JOINTS]
 
 
-def _children_of_arm(geometry: dict, arm_control: str) -> tuple[str, str]:
+def _arm_mjcf(geometry: dict, arm_control: str) -> tuple[str, str]:
     """The arm's body chain and its actuators."""
     body, close, actuators = [], [], []
     for i, ((pos, quat), mass) in enumerate(zip(PANDA_JOINTS, PANDA_MASS)):
@@ -90,7 +91,7 @@ def build_mjcf(geometry: dict, base_control: str, arm_control: str, with_table: 
     """The MJCF of the robot on a floor (and, for manipulation, the table in front of it)."""
     g = geometry
     half_x, half_y, half_z = g["chassis_size"]
-    wheel_r, z_wheel = g["wheel_radius"], g["wheel_radius"]
+    wheel_r = z_wheel = g["wheel_radius"]   # wheel centres sit one radius above the floor
     z_chassis = z_wheel + g["wheel_to_chassis"] + half_z
     modules, actuators = [], []
     for m, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
@@ -123,7 +124,7 @@ def build_mjcf(geometry: dict, base_control: str, arm_control: str, with_table: 
                                       ("omega", "0 0 0 0 0 1", g["twist_kv_yaw"], g["twist_torque"])):
             actuators.append(f'<velocity name="{name}" site="base" gear="{gear}" kv="{kv}" '
                              f'ctrlrange="-1 1" forcerange="-{limit} {limit}"/>')
-    arm_body, arm_actuators = _children_of_arm(g, arm_control)
+    arm_body, arm_actuators = _arm_mjcf(g, arm_control)
     t = g["table"]
     # A solid workbench: the base cannot pass under it, so driving into it is a collision (eq. 12).
     table = (f'<body name="table" pos="{t["x"] + t["depth"] / 2} 0 {t["height"] / 2}">'
@@ -269,8 +270,7 @@ class Robot:
         # Never drive a joint out of its selected range (Table I).
         velocity[(q >= self.arm_high[moved]) & (velocity > 0)] = 0.0
         velocity[(q <= self.arm_low[moved]) & (velocity < 0)] = 0.0
-        held = [j for j in range(7) if j not in moved]
-        d.ctrl[self.arm_ctrl[held]] = self.arm_target[held]
+        d.ctrl[self.arm_ctrl[HELD_JOINTS]] = self.arm_target[HELD_JOINTS]
         d.ctrl[self.arm_ctrl[moved]] = velocity
 
     def step(self) -> None:
@@ -351,7 +351,6 @@ class KeloEnv(EnvBase):
         self.robot = Robot(cfg, with_table=self.uses_table)
         self.max_steps = int(cfg["eval_max_episode_steps"] if evaluation else cfg["max_episode_steps"])
         self.cases = list((cfg.get("eval_cases") or {}).items()) if evaluation else []
-        self._cursor = 0
         self.ep = SimpleNamespace()
         self.observation_spec = Composite(
             success=_flag(), collision=_flag(), case=Categorical(max(len(self.cases), 1), shape=(1,), dtype=torch.int64),
