@@ -6,12 +6,24 @@ are imported lazily so that using one simulator never imports the others.
 from __future__ import annotations
 
 import importlib
+import os
 
-FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc", "gym": "tasks.gym", "kelo": "tasks.kelo_fr3"}
+# Headless rendering through Mesa, for every family: must be set before mujoco is first imported.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc", "gym": "tasks.gym", "kelo": "tasks.kelo_fr3",
+            "robosuite": "tasks.robosuite", "metaworld": "tasks.metaworld", "kitchen": "tasks.kitchen",
+            "obstructed": "tasks.obstructed"}
 
 
 class TaskConfigError(ValueError):
     """A task config that cannot be built (unknown family, unsupported obs mode, ...)."""
+
+
+def plain(cfg) -> dict:
+    """A task config as a plain dict (adapters read it per step; OmegaConf lookups are slow)."""
+    from omegaconf import DictConfig, OmegaConf
+    return OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
 
 
 def family_module(family: str):

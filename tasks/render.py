@@ -10,7 +10,10 @@ either profile (though not the same pixels: train and evaluate under one profile
 """
 from __future__ import annotations
 
+import atexit
+
 import mujoco
+import numpy as np
 
 PROFILES = ("default", "fast")
 
@@ -35,3 +38,103 @@ def apply_to_model(model: mujoco.MjModel, profile: str, image_size: int | None =
 def render_flag_overrides(profile: str) -> dict:
     return dict(FAST_RENDER_FLAGS) if profile == "fast" else {}
 
+
+
+class Cameras:
+    """RGB (and optionally metric depth and per-body instance segmentation) from a model's named
+    cameras, through one `mujoco.Renderer` per channel, with each camera's intrinsics and pose
+    for projecting depth to a point cloud. Images come upright (MuJoCo's Python renderer flips
+    OpenGL's bottom-up rows).
+
+    Under `fast`, a camera mounted on a robot (a wrist camera) does not draw the visual meshes of
+    the links it sits on: they are behind it. On robosuite's Panda these are 160k of the scene's
+    182k mesh faces, and the wrist image is pixel-identical without them (tests/test_manipulation).
+    """
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, names: list[str], size: int,
+                 profile: str, depth: bool = False, segmentation: bool = False):
+        apply_to_model(model, profile, size if profile == "fast" else None)
+        if profile != "fast":   # the offscreen buffer must hold the image
+            model.vis.global_.offwidth = max(model.vis.global_.offwidth, size)
+            model.vis.global_.offheight = max(model.vis.global_.offheight, size)
+        self.model, self.data, self.names, self.size, self.profile = model, data, list(names), size, profile
+        self.ids = {name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name) for name in names}
+        self._rgb = mujoco.Renderer(model, size, size)
+        self._depth = self._segmentation = None
+        if depth:
+            self._depth = mujoco.Renderer(model, size, size)
+            self._depth.enable_depth_rendering()
+        if segmentation:
+            self._segmentation = mujoco.Renderer(model, size, size)
+            self._segmentation.enable_segmentation_rendering()
+        self._options = {name: mujoco.MjvOption() for name in names}
+        if profile == "fast":
+            self._hide_own_links(model)
+        self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1
+        atexit.register(self.close)   # free the GL contexts while EGL is still loaded
+
+    HIDDEN_GROUP = 5   # a geom group no suite uses; cameras other than the hiding one show it
+
+    def _hide_own_links(self, model) -> None:
+        for name, cam in self.ids.items():
+            mount = model.cam_bodyid[cam]
+            if mount == 0:
+                continue   # a camera fixed in the world sees the whole robot
+            root = mount
+            while model.body_parentid[root] != 0:
+                root = model.body_parentid[root]
+            behind = [g for g in range(model.ngeom) if model.geom_contype[g] == 0 == model.geom_conaffinity[g]
+                      and _descends(model, model.geom_bodyid[g], root)
+                      and not _descends(model, model.geom_bodyid[g], mount)]
+            model.geom_group[behind] = self.HIDDEN_GROUP
+        for name, option in self._options.items():
+            option.geomgroup[self.HIDDEN_GROUP] = int(model.cam_bodyid[self.ids[name]] == 0)
+
+    def _draw(self, renderer, name):
+        renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
+        if self.profile == "fast":
+            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                         mujoco.mjtRndFlag.mjRND_FOG, mujoco.mjtRndFlag.mjRND_HAZE):
+                renderer.scene.flags[flag] = 0
+        return renderer.render()
+
+    def rgb(self, name) -> np.ndarray:
+        """uint8 (3, size, size)."""
+        return np.ascontiguousarray(self._draw(self._rgb, name).transpose(2, 0, 1))
+
+    def depth(self, name) -> np.ndarray:
+        """float32 (1, size, size): distance along the optical axis, in metres."""
+        return self._draw(self._depth, name)[None].astype(np.float32)
+
+    def segmentation(self, name) -> np.ndarray:
+        """int64 (1, size, size): the id of the body whose geom covers the pixel (-1: none)."""
+        geom = self._draw(self._segmentation, name)
+        ids = np.where(geom[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, geom[..., 0], -1)
+        return self.geom_body[ids][None].astype(np.int64)
+
+    def intrinsics(self, name) -> np.ndarray:
+        """3x3 pinhole matrix K of the square image (MuJoCo's fovy is vertical)."""
+        focal = 0.5 * self.size / np.tan(np.deg2rad(self.model.cam_fovy[self.ids[name]]) / 2)
+        return np.array([[focal, 0, self.size / 2], [0, focal, self.size / 2], [0, 0, 1]], np.float32)
+
+    def pose(self, name) -> np.ndarray:
+        """4x4 world-from-camera transform, OpenCV axes (x right, y down, z forward): a pixel
+        (u, v) at depth d is at pose @ [d (u - cx) / f, d (v - cy) / f, d, 1]."""
+        cam = self.ids[name]
+        pose = np.eye(4, dtype=np.float32)
+        # MuJoCo cameras look along -z with y up; OpenCV's look along +z with y down.
+        pose[:3, :3] = self.data.cam_xmat[cam].reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
+        pose[:3, 3] = self.data.cam_xpos[cam]
+        return pose
+
+    def close(self) -> None:
+        for renderer in (self._rgb, self._depth, self._segmentation):
+            if renderer is not None:
+                renderer.close()
+        self._rgb = self._depth = self._segmentation = None
+
+
+def _descends(model, body: int, ancestor: int) -> bool:
+    while body != ancestor and body != 0:
+        body = model.body_parentid[body]
+    return body == ancestor

@@ -1,0 +1,4 @@
+defaults:
+  - /task/kitchen/base@_here_
+  - _self_
+name: microwave

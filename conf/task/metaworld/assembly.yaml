@@ -1,0 +1,4 @@
+defaults:
+  - /task/metaworld/base@_here_
+  - _self_
+name: assembly

@@ -1,0 +1,4 @@
+defaults:
+  - /task/obstructed/base@_here_
+  - _self_
+name: push

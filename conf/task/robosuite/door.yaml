@@ -1,0 +1,4 @@
+defaults:
+  - /task/robosuite/base@_here_
+  - _self_
+name: door

@@ -1,0 +1,4 @@
+defaults:
+  - /task/robosuite/base@_here_
+  - _self_
+name: pick_place_can_bread

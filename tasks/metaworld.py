@@ -1,0 +1,100 @@
+"""Meta-World v3 tasks (`metaworld/<name>`, any of the 50, e.g. metaworld/assembly ->
+assembly-v3): MT1, single task with a goal re-sampled from its 50 training goals each episode,
+Sawyer with end-effector position control (3-d + gripper, orientation fixed), the default dense
+rewards, 500 steps (Meta-World's max_path_length), as PSL used them (appendix §F.1).
+
+Plans for the four PSL tasks are the appendix's (§G.2); any other task is one stage, its success.
+"""
+from __future__ import annotations
+
+import copy
+import numbers
+
+import gymnasium
+import metaworld  # noqa: F401  (registers Meta-World/MT1)
+import numpy as np
+from metaworld.env_dict import ALL_V3_ENVIRONMENTS
+
+from tasks import TaskConfigError, plain
+from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: F401
+
+TASKS = sorted(name.removesuffix("-v3").replace("-", "_") for name in ALL_V3_ENVIRONMENTS)
+PLANS = {   # (operator, object); a grasp stage is Meta-World's own `grasp_success`
+    "assembly": (("grasp", "wrench"), ("place", "peg")),
+    "disassemble": (("grasp", "wrench"),),
+    "hammer": (("grasp", "hammer"), ("push", "nail")),
+    "bin_picking": (("grasp", "cube"), ("place", "blue bin")),
+}
+CAMERAS = ("gripperPOV", "corner", "corner2", "corner3", "corner4", "topview", "behindGripper")
+
+
+def env_name(task: str) -> str:
+    return f"{task.replace('_', '-')}-v3"
+
+
+class MetaWorldScene(Scene):
+    def __init__(self, cfg: dict):
+        # `seed` here fixes MT1's set of 50 goals (the benchmark); episodes draw from it by the run's seed.
+        self.env = gymnasium.make("Meta-World/MT1", env_name=env_name(cfg["name"]), seed=int(cfg["goal_set_seed"]),
+                                  disable_env_checker=True)
+        self.sawyer = self.env.unwrapped
+        self.model, self.data = self.sawyer.model, self.sawyer.data
+        self.action_low = self.env.action_space.low.astype(np.float64)
+        self.action_high = self.env.action_space.high.astype(np.float64)
+        self.plan = PLANS.get(cfg["name"], (("solve", cfg["name"]),))
+        self.stage_names = tuple(f"{operator} {target}" for operator, target in self.plan)
+        self.wrist_camera, self.cameras = "gripperPOV", CAMERAS
+        self._obs, self._info = None, {}
+
+    def reset(self, seed: int) -> None:
+        # The task (goal) is drawn from the env's generator before reset(seed=) reseeds it: seed both.
+        self.sawyer.np_random = np.random.default_rng(seed)
+        self._obs, _ = self.env.reset(seed=seed)
+        self._info = {}
+
+    def step(self, action) -> float:
+        self._obs, reward, _, _, self._info = self.env.step(action)
+        return float(reward)
+
+    def state(self) -> np.ndarray:
+        return self._obs
+
+    def proprio(self) -> np.ndarray:   # hand position and gripper opening
+        return self._obs[:4]
+
+    def success(self) -> bool:
+        return bool(self._info.get("success", 0.0) > 0)   # a Python float upstream
+
+    def stage_flags(self) -> list[bool]:
+        if len(self.plan) == 1:
+            return [self.success()]
+        return [bool(self._info.get("grasp_success", False)), self.success()]
+
+    def objects(self) -> dict[str, np.ndarray]:
+        return {**free_body_poses(self.model, self.data), "goal": pose(self.sawyer._target_pos)}
+
+    def extra_state(self) -> dict:
+        # Meta-World keeps its episode (goal, initial object poses, step count, last obs) in plain attributes.
+        plain = {k: copy.deepcopy(v) for k, v in vars(self.sawyer).items()
+                 if isinstance(v, (np.ndarray, numbers.Number)) and not k.startswith("__")}
+        return {"attributes": plain, "rng": self.sawyer.np_random.bit_generator.state,
+                "elapsed": self.env.get_wrapper_attr("_elapsed_steps"), "obs": self._obs, "info": self._info}
+
+    def set_extra_state(self, state: dict) -> None:
+        for key, value in state["attributes"].items():
+            setattr(self.sawyer, key, value)
+        self.sawyer.np_random.bit_generator.state = state["rng"]
+        self.env.set_wrapper_attr("_elapsed_steps", state["elapsed"])
+        self._obs, self._info = state["obs"], state["info"]
+
+
+def check(cfg) -> None:
+    cfg = plain(cfg)
+    if cfg["name"] not in TASKS:
+        raise TaskConfigError(f"unknown Meta-World task {cfg['name']!r}; valid: {', '.join(TASKS)}")
+    check_cameras(cfg, "metaworld", CAMERAS)
+
+
+def make(cfg, seed: int, evaluation: bool = False):
+    cfg = plain(cfg)
+    return make_env(MetaWorldScene(cfg), cfg, seed, evaluation)

@@ -1,0 +1,207 @@
+"""Robosuite tasks as PSL used them (`robosuite/<name>`): Panda, OSC_POSE end-effector control, the
+dense `reward_shaping` rewards, 20 Hz control, horizon 500 (robosuite's benchmark setting,
+Zhu et al. 2020, §6). Plans (stage order) are the PSL appendix's, §G.1.
+
+`pick_place_can_bread` and `pick_place_cereal_milk` are the two-object PickPlace subsets PSL
+evaluates; upstream 1.5.2 offers one object or all four, so `PickPlaceSubset` clears the other
+two from the workspace at each reset, as upstream's own single-object mode does.
+"""
+from __future__ import annotations
+
+import copy
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# robosuite warns at import and at every make about controller parts a Panda does not have.
+logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
+import robosuite  # noqa: E402
+from robosuite.controllers import load_composite_controller_config  # noqa: E402
+from robosuite.environments.manipulation.pick_place import PickPlace  # noqa: E402
+
+from tasks import TaskConfigError, plain  # noqa: E402
+from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: E402,F401
+
+
+class PickPlaceSubset(PickPlace):
+    """PickPlace with some of its four objects (each into its own bin); the others are moved out
+    of the scene at reset. Reward and success count only the chosen objects."""
+
+    def __init__(self, objects=("can", "bread"), **kwargs):
+        self.chosen = tuple(name.lower() for name in objects)
+        super().__init__(single_object_mode=0, **kwargs)
+
+    def _chosen_mask(self) -> np.ndarray:
+        return np.array([obj.name.lower() in self.chosen for obj in self.objects])
+
+    def _reset_internal(self):
+        super()._reset_internal()
+        self.clear_objects([obj.name for obj in self.objects if obj.name.lower() not in self.chosen])
+        for index, sensors in self.object_id_to_sensors.items():
+            for name in sensors:
+                self._observables[name].set_enabled(bool(self._chosen_mask()[index]))
+                self._observables[name].set_active(bool(self._chosen_mask()[index]))
+
+    def _check_success(self):
+        super()._check_success()
+        return bool(self.objects_in_bins[self._chosen_mask()].all())
+
+    def reward(self, action=None):
+        self._check_success()
+        reward = float(np.sum(self.objects_in_bins[self._chosen_mask()]))
+        if self.reward_shaping:
+            reward += max(self.staged_rewards())
+        if self.reward_scale is not None:
+            reward *= self.reward_scale / len(self.chosen)
+        return reward
+
+
+@dataclass(frozen=True)
+class Task:
+    env: str                                  # robosuite environment class
+    plan: tuple[tuple[str, str], ...]         # (operator, object), PSL appendix §G
+    kwargs: dict = field(default_factory=dict)
+
+
+TASKS = {
+    "lift": Task("Lift", (("grasp", "cube"),)),
+    "door": Task("Door", (("grasp", "door"),)),
+    "pick_place_can": Task("PickPlaceCan", (("grasp", "can"), ("place", "can"))),
+    "pick_place_milk": Task("PickPlaceMilk", (("grasp", "milk"), ("place", "milk"))),
+    "pick_place_cereal": Task("PickPlaceCereal", (("grasp", "cereal"), ("place", "cereal"))),
+    "pick_place_bread": Task("PickPlaceBread", (("grasp", "bread"), ("place", "bread"))),
+    "pick_place_can_bread": Task("PickPlaceSubset", (("grasp", "can"), ("place", "can"), ("grasp", "bread"),
+                                                     ("place", "bread")), {"objects": ("can", "bread")}),
+    "pick_place_cereal_milk": Task("PickPlaceSubset", (("grasp", "cereal"), ("place", "cereal"), ("grasp", "milk"),
+                                                       ("place", "milk")), {"objects": ("cereal", "milk")}),
+    # The silver nut is robosuite's RoundNut, the gold one its SquareNut.
+    "nut_assembly": Task("NutAssembly", (("grasp", "roundnut"), ("place", "roundnut"), ("grasp", "squarenut"),
+                                         ("place", "squarenut"))),
+    "nut_assembly_round": Task("NutAssemblyRound", (("grasp", "roundnut"), ("place", "roundnut"))),
+    "nut_assembly_square": Task("NutAssemblySquare", (("grasp", "squarenut"), ("place", "squarenut"))),
+}
+
+
+class RobosuiteScene(Scene):
+    """A robosuite environment stepped by its own controller. Also the base of the Obstructed
+    suite's tasks (tasks/obstructed.py), which are robosuite environments written here."""
+
+    def __init__(self, cfg: dict, env: str, plan, kwargs: dict):
+        controller = load_composite_controller_config(controller=cfg["controller"], robot=cfg["robot"])
+        self.env = robosuite.make(
+            env, robots=cfg["robot"], controller_configs=controller, reward_shaping=cfg["reward_shaping"],
+            control_freq=cfg["control_freq"], horizon=cfg["horizon"], ignore_done=True,
+            # A hard reset rebuilds the model, which the renderer holds; the soft one re-samples
+            # the same placements without that.
+            hard_reset=False, has_renderer=False, has_offscreen_renderer=False, use_camera_obs=False,
+            use_object_obs=True, **kwargs)
+        self.model, self.data = self.env.sim.model._model, self.env.sim.data._data
+        low, high = self.env.action_spec
+        self.action_low, self.action_high = low.astype(np.float64), high.astype(np.float64)
+        self.plan = tuple(plan)
+        self.stage_names = tuple(f"{operator} {target}" for operator, target in plan)
+        names = [self.model.camera(i).name for i in range(self.model.ncam)]
+        self.wrist_camera = next(name for name in names if name.endswith("eye_in_hand"))
+        self.cameras = (self.wrist_camera, *[name for name in names if name != self.wrist_camera])
+        self._obs = None
+
+    def reset(self, seed: int) -> None:
+        # robosuite draws placements and joint noise from env.rng, which its samplers hold: reseed in place.
+        self.env.rng.bit_generator.state = np.random.default_rng(seed).bit_generator.state
+        self._obs = self.env.reset()
+
+    def step(self, action) -> float:
+        _, reward, _, _ = self.env.step(action)
+        # robosuite observes the state at its last substep's start; observe the state reached, as
+        # a resumed episode (which starts from a forward pass) does.
+        self.env.sim.forward()
+        self._obs = self.env._get_observations(force_update=True)
+        return float(reward)
+
+    def state(self) -> np.ndarray:   # robosuite's GymWrapper default keys
+        return np.concatenate([self._obs["robot0_proprio-state"], self._obs["object-state"]])
+
+    def proprio(self) -> np.ndarray:
+        return self._obs["robot0_proprio-state"]
+
+    def success(self) -> bool:
+        return bool(self.env._check_success())
+
+    def _object(self, name: str):
+        objects = {obj.name.lower(): obj for obj in self.env.model.mujoco_objects}
+        return objects[name]
+
+    def stage_flags(self) -> list[bool]:
+        if len(self.plan) == 1:   # a one-stage plan ends when the task does
+            return [self.success()]
+        self.env._check_success()   # refreshes objects_in_bins / objects_on_pegs
+        flags = []
+        for operator, target in self.plan:
+            if operator == "grasp":
+                flags.append(bool(self.env._check_grasp(self.env.robots[0].gripper, self._object(target).contact_geoms)))
+            else:
+                flags.append(bool(self._placed()[self._index(target)]))
+        return flags
+
+    def _placed(self) -> np.ndarray:
+        return self.env.objects_in_bins if hasattr(self.env, "objects_in_bins") else self.env.objects_on_pegs
+
+    def _index(self, target: str) -> int:
+        objects = self.env.objects if hasattr(self.env, "objects_in_bins") else self.env.nuts
+        return [obj.name.lower() for obj in objects].index(target)
+
+    def objects(self) -> dict[str, np.ndarray]:
+        poses = free_body_poses(self.model, self.data)
+        env = self.env
+        if hasattr(env, "target_bin_placements"):
+            poses.update({f"bin_{obj.name.lower()}": pose(env.target_bin_placements[i])
+                          for i, obj in enumerate(env.objects)})
+        if hasattr(env, "peg1_body_id"):
+            poses.update({f"peg_{nut.name.lower()}": pose(self.data.xpos[peg])
+                          for nut, peg in zip(env.nuts, (env.peg1_body_id, env.peg2_body_id))})
+        if hasattr(env, "door"):
+            handle = self.model.site(env.door.important_sites["handle"]).id
+            poses["door_handle"] = pose(self.data.site_xpos[handle])
+            poses["door_hinge"] = pose([self.data.qpos[env.hinge_qpos_addr], 0, 0])  # angle, rad
+        return poses
+
+    def extra_state(self) -> dict:
+        # Reset moves target markers by editing the model (body_pos), so the model's poses are state too.
+        grippers = [gripper.current_action.copy() for robot in self.env.robots for gripper in robot.gripper.values()]
+        # Controllers keep their reset-time references (OSC's nullspace target is the initial joints).
+        controllers = [{k: copy.deepcopy(v) for k, v in vars(controller).items() if isinstance(v, (np.ndarray, bool))}
+                       for robot in self.env.robots for controller in robot.part_controllers.values()]
+        return {"rng": self.env.rng.bit_generator.state, "timestep": self.env.timestep, "cur_time": self.env.cur_time,
+                "body_pos": self.model.body_pos.copy(), "body_quat": self.model.body_quat.copy(),
+                "grippers": grippers, "controllers": controllers}   # a gripper's command ramps over steps
+
+    def set_extra_state(self, state: dict) -> None:
+        self.env.rng.bit_generator.state = state["rng"]
+        self.env.timestep, self.env.cur_time = state["timestep"], state["cur_time"]
+        self.model.body_pos[:], self.model.body_quat[:] = state["body_pos"], state["body_quat"]
+        grippers = [gripper for robot in self.env.robots for gripper in robot.gripper.values()]
+        for gripper, command in zip(grippers, state["grippers"]):
+            gripper.current_action = command
+        controllers = [controller for robot in self.env.robots for controller in robot.part_controllers.values()]
+        for controller, fields in zip(controllers, state["controllers"]):
+            vars(controller).update(fields)
+        self.env.sim.forward()
+        self._obs = self.env._get_observations(force_update=True)
+
+
+def check(cfg) -> None:
+    cfg = plain(cfg)
+    if cfg["name"] not in TASKS:
+        raise TaskConfigError(f"unknown robosuite task {cfg['name']!r}; valid: {', '.join(TASKS)}")
+    check_cameras(cfg, "robosuite", CAMERAS)
+
+
+# The cameras of robosuite's single-arm scenes (the robot's two, then the arena's).
+CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview", "sideview")
+
+
+def make(cfg, seed: int, evaluation: bool = False):
+    cfg = plain(cfg)
+    task = TASKS[cfg["name"]]
+    return make_env(RobosuiteScene(cfg, task.env, task.plan, task.kwargs), cfg, seed, evaluation)
