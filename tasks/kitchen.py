@@ -17,14 +17,24 @@ conditions, with end-effector control and a wrist camera added here, as PSL used
 """
 from __future__ import annotations
 
+import contextlib
+import io
+
 import gymnasium
-import gymnasium_robotics
 import mujoco
 import numpy as np
-from gymnasium_robotics.envs.franka_kitchen.kitchen_env import BONUS_THRESH, OBS_ELEMENT_GOALS, OBS_ELEMENT_INDICES
 
-from tasks import TaskConfigError, plain
-from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: F401
+# gymnasium-robotics prints a notice about its Adroit envs to stderr at import: not ours to show.
+with contextlib.redirect_stderr(io.StringIO()):
+    import gymnasium_robotics
+from gymnasium_robotics.envs.franka_kitchen.kitchen_env import (  # noqa: E402
+    BONUS_THRESH,
+    OBS_ELEMENT_GOALS,
+    OBS_ELEMENT_INDICES,
+)
+
+from tasks import TaskConfigError, plain  # noqa: E402
+from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: E402,F401
 
 gymnasium.register_envs(gymnasium_robotics)
 

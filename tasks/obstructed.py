@@ -17,7 +17,9 @@ import xml.etree.ElementTree as ET
 from collections import OrderedDict
 
 import numpy as np
-from robosuite.environments.manipulation.manipulation_env import ManipulationEnv
+
+from tasks.robosuite import CAMERAS, RobosuiteScene  # first: it imports robosuite quietly
+from robosuite.environments.manipulation.manipulation_env import ManipulationEnv  # noqa: I001
 from robosuite.models.arenas import TableArena
 from robosuite.models.objects import BoxObject, CylinderObject
 from robosuite.models.tasks import ManipulationTask
@@ -27,7 +29,6 @@ from robosuite.utils.placement_samplers import UniformRandomSampler
 
 from tasks import TaskConfigError, plain
 from tasks.manipulation import OBS_MODES, check_cameras, make_env  # noqa: F401
-from tasks.robosuite import CAMERAS, RobosuiteScene
 
 TABLE_TOP = 0.8   # m: robosuite's table_offset height
 # Collision bits: obstacles collide with everything (1) and with the held leg (2); the leg, fixed

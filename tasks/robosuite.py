@@ -14,9 +14,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-# robosuite warns at import and at every make about controller parts a Panda does not have.
-logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
+# robosuite warns at import (no private macro file, optional packages) and at every make (controller
+# parts a single arm lacks); none of it concerns these tasks, and bad input must stay one line.
+logging.disable(logging.WARNING)
 import robosuite  # noqa: E402
+
+logging.disable(logging.NOTSET)
+logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
 from robosuite.controllers import load_composite_controller_config  # noqa: E402
 from robosuite.environments.manipulation.pick_place import PickPlace  # noqa: E402
 

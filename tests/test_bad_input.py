@@ -31,6 +31,24 @@ CASES = {
     "task=kelo/navigation algo=hrl_joint": "algo=hrl_joint cannot run task=kelo/navigation: it needs a "
         "task with per-level observations and rewards (obs_high, obs_nav, obs_man, reward_nav, "
         "reward_man: kelo/whole_body); valid algos for this task: ppo, ppo_linear, random, sac",
+    "task=robosuite/base task.name=lift_cube": "unknown robosuite task 'lift_cube'; valid: "
+        + ", ".join(__import__("tasks.robosuite").robosuite.TASKS),
+    "task=metaworld/base task.name=assembley": "unknown Meta-World task 'assembley'; valid: "
+        + ", ".join(__import__("tasks.metaworld").metaworld.TASKS),
+    "task=kitchen/base task.name=ms6": "unknown kitchen task 'ms6'; valid: "
+        + ", ".join(__import__("tasks.kitchen").kitchen.TASKS),
+    "task=obstructed/base task.name=reach": "unknown obstructed task 'reach'; valid: lift, push, assembly",
+    "task=robosuite/lift task.obs=depth":
+        "task robosuite/lift has no obs mode 'depth'; valid: state, wrist, fixed, wrist+fixed",
+    "task=kitchen/microwave task.obs=fixed task.fixed_cameras=[agentview]": "task kitchen/microwave has no "
+        "camera 'agentview'; valid: wrist, overview, overview_right, left_cap, right_cap",
+    "task=metaworld/hammer task.obs=wrist task.wrist_camera=eye": "task metaworld/hammer has no camera "
+        "'eye'; valid: gripperPOV, corner, corner2, corner3, corner4, topview, behindGripper",
+    "task=robosuite/door task.obs=fixed task.depth=true task.fixed_cameras=[robot0_eye_in_hand]":
+        "task robosuite/door: 'robot0_eye_in_hand' is the wrist camera, which moves and gives no "
+        "depth/segmentation; valid fixed cameras: robot0_robotview, frontview, birdview, agentview, sideview",
+    "task=obstructed/lift task.segmentation=true": "task obstructed/lift: depth and segmentation come "
+        "with pixels; valid with them: task.obs=wrist|fixed|wrist+fixed",
     "task=gym/base task.env_id=HalfCheetah-v9": "unknown gymnasium env 'HalfCheetah-v9'; valid "
         "MuJoCo ids: " + ", ".join(__import__("tasks.gym").gym.mujoco_env_ids()),
 }

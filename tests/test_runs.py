@@ -26,9 +26,17 @@ def _can_act(task: str, algo: str) -> bool:
         return False
 
 
-SMOKE_TASKS = [t for t in options("task") if not t.endswith("/base")] + ["dmc/cartpole_swingup task.obs=fixed"]
+MANIPULATION = ("robosuite", "metaworld", "kitchen", "obstructed")
+TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
+SMOKE_TASKS = [t for t in TASK_CONFIGS if not t.startswith(MANIPULATION)] + ["dmc/cartpole_swingup task.obs=fixed"]
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
          if _can_act(task, algo)]
+# The manipulation suites' E2E baselines on every task (PSL appendix §E): SAC from state, DrQ-v2
+# from the wrist and fixed cameras; every other algorithm on one task of each suite.
+PAIRS += [(task, "sac") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
+PAIRS += [(f"{task} task.obs=wrist+fixed", "drqv2") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
+PAIRS += [(task, algo) for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3", "obstructed/push")
+          for algo in options("algo") if algo not in ("sac", "drqv2") and _can_act(task, algo)]
 
 
 def train(run_dir: Path, *overrides, timeout=600):
