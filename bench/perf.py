@@ -3,8 +3,8 @@
 Each figure is a ratio of two rates measured side by side in this one process, interleaved in
 rounds so that a busy machine slows both sides alike:
   P1 adapter overhead: raw simulator API steps/s vs our TorchRL env steps/s, per task family.
-  P2 render: frames/s under render=default vs render=fast, 84x84, every camera of every task
-     that renders.
+  P2 render: frames/s under render=default vs render=fast, 84x84: every camera of five DMC tasks;
+     the wrist and the policy's fixed camera of one task per manipulation suite.
   P3 learner: SAC training frames/s, ours vs Stable-Baselines3 (same env, nets, batch, update
      ratio; SB3 from the `bench` extra), and DrQ-v2 updates/s: ours vs the official update's
      fp32 data path (grid_sample shift, float normalisation).
@@ -32,6 +32,11 @@ from bench.reference import PROJECT_ROOT  # noqa: E402
 
 RENDER_TASKS = ("cartpole_swingup", "walker_walk", "cheetah_run", "reacher_easy", "finger_spin")
 TARGETS = {"P1": 0.95, "P2": 30.0, "P3": 1.5}
+# One task per manipulation suite for P1 and P2; their P2 target is the manipulation issue's
+# (wrist camera >= 10x default frames/s under render=fast).
+MANIPULATION_TASKS = {"robosuite": "robosuite/lift", "metaworld": "metaworld/assembly",
+                      "kitchen": "kitchen/microwave", "obstructed": "obstructed/lift"}
+MANIPULATION_P2_TARGET = 10.0
 
 
 @dataclass
@@ -45,6 +50,7 @@ class Row:
     ours: str
     ours_rate: float
     unit: str
+    target: float | None = None   # None: the check's own (TARGETS)
 
     @property
     def ratio(self) -> float:
@@ -97,7 +103,7 @@ def _dm_steps(env, n: int):
     return run
 
 
-P1_FAMILIES = ("ur10", "dmc", "gym", "kelo")
+P1_FAMILIES = ("ur10", "dmc", "gym", "kelo", *MANIPULATION_TASKS)
 
 
 def p1_rows(steps: int, rounds: int, families=P1_FAMILIES) -> list[Row]:
@@ -111,6 +117,8 @@ def p1_rows(steps: int, rounds: int, families=P1_FAMILIES) -> list[Row]:
         rows.append(_gym_row(tasks, steps, rounds))
     if "kelo" in families:
         rows += [_kelo_row(tasks, task, steps, rounds) for task in ("navigation", "manipulation", "whole_body")]
+    rows += [_manipulation_row(tasks, family, max(steps // 10, 20), rounds)
+             for family in MANIPULATION_TASKS if family in families]
     return rows
 
 
@@ -177,6 +185,35 @@ def _kelo_row(tasks, task, steps, rounds) -> Row:
                        kelo_raw, _ours(env, steps), steps, rounds)
 
 
+def _manipulation_row(tasks, family, steps, rounds) -> Row:
+    """The suite's own step (a second instance of the same task, random actions) vs our env from
+    state. Kitchen's own step is upstream FrankaKitchen-v1's joint-velocity step: ours adds the
+    end-effector IK."""
+    import gymnasium
+    task = MANIPULATION_TASKS[family]
+    cfg = _cfg(f"task={task}").task
+    ours = tasks.make(cfg, seed=0)
+    if family == "kitchen":
+        raw_env = gymnasium.make("FrankaKitchen-v1", disable_env_checker=True, max_episode_steps=10**9)
+        raw_env.reset(seed=0)
+        step, name = lambda: raw_env.step(raw_env.action_space.sample()), "gymnasium-robotics env.step"
+    elif family == "metaworld":
+        raw = type(ours.scene)(tasks.plain(cfg))
+        raw.reset(0)
+        step, name = lambda: raw.env.step(raw.env.action_space.sample()), "Meta-World env.step"
+        steps = min(steps, 400)   # inside one 500-step episode: Meta-World raises past it
+    else:
+        raw = type(ours.scene)(tasks.plain(cfg), *tasks.family_module(family).make_args(cfg["name"]))
+        raw.reset(0)
+        low, high = raw.action_low, raw.action_high
+        step, name = lambda: raw.env.step(np.random.uniform(low, high)), "robosuite env.step"
+
+    def raw_steps():
+        for _ in range(steps):
+            step()
+    return adapter_row(family, task, "state", name, raw_steps, _ours(ours, steps), steps, rounds)
+
+
 def adapter_row(family, task, item, baseline_name, baseline, ours, work, rounds) -> Row:
     baseline_rate, ours_rate = side_by_side(baseline, ours, work, rounds)
     return Row("P1", family, task, item, baseline_name, baseline_rate, "reprobench TorchRL env",
@@ -206,6 +243,28 @@ def p2_rows(frames: int, rounds: int, task_names) -> list[Row]:
             default_rate, fast_rate = side_by_side(draw("default"), draw("fast"), frames, rounds)
             rows.append(Row("P2", "dmc", f"dmc/{name}", f"camera {camera}", "render=default",
                             default_rate, "render=fast", fast_rate, "frames/s"))
+    return rows
+
+
+def manipulation_p2_rows(frames: int, rounds: int) -> list[Row]:
+    import tasks
+    from tasks import render
+    rows = []
+    for family, task in MANIPULATION_TASKS.items():
+        cfg = _cfg(f"task={task}").task
+        cameras = [cfg.wrist_camera, cfg.fixed_cameras[0]]
+        rigs = {}
+        for profile in render.PROFILES:   # one scene per profile: the profile edits the model
+            env = tasks.make(cfg, seed=0)
+            env.reset()
+            rigs[profile] = render.Cameras(env.scene.model, env.scene.data, cameras, 84, profile)
+        for camera in cameras:
+            def draw(profile, camera=camera):
+                return lambda: [rigs[profile].rgb(camera) for _ in range(frames)]
+            default_rate, fast_rate = side_by_side(draw("default"), draw("fast"), frames, rounds)
+            rows.append(Row("P2", family, task, f"{'wrist' if camera == cfg.wrist_camera else 'fixed'} {camera}",
+                            "render=default", default_rate, "render=fast", fast_rate, "frames/s",
+                            MANIPULATION_P2_TARGET))
     return rows
 
 
@@ -302,7 +361,7 @@ def p3_drqv2_row(updates: int, rounds: int) -> Row:
 # --- report --------------------------------------------------------------------------------
 def to_frame(rows: list[Row]) -> pd.DataFrame:
     frame = pd.DataFrame([{**row.__dict__, "ratio": row.ratio} for row in rows])
-    frame["target"] = frame.check.map(TARGETS)
+    frame["target"] = frame.target.fillna(frame.check.map(TARGETS))
     frame["met"] = frame.ratio >= frame.target
     frame["ratio"] = frame.ratio.round(4)
     return frame
@@ -329,24 +388,32 @@ def main(argv=None) -> int:
     parser.add_argument("--threads", type=int, default=os.cpu_count())
     parser.add_argument("--p1-family", choices=P1_FAMILIES,
                         help="measure only this family's P1 rows and replace them in OUT/perf.csv")
+    parser.add_argument("--manipulation", action="store_true",
+                        help="measure only the manipulation suites' P1 and P2 rows and replace them in OUT/perf.csv")
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
     if args.p1_family:
         rows, sac = p1_rows(steps=200 if args.quick else 2000, rounds=2 if args.quick else 5,
                             families=(args.p1_family,)), None
+    elif args.manipulation:
+        rows, sac = (p1_rows(steps=200 if args.quick else 2000, rounds=2 if args.quick else 5,
+                             families=tuple(MANIPULATION_TASKS))
+                     + manipulation_p2_rows(frames=5 if args.quick else 50, rounds=2 if args.quick else 3)), None
     elif args.quick:
-        rows = (p1_rows(steps=200, rounds=2) + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1])
-                + [p3_drqv2_row(updates=1, rounds=1)])
+        rows = (p1_rows(steps=200, rounds=2, families=("ur10", "dmc", "gym", "kelo", "robosuite"))
+                + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1]) + [p3_drqv2_row(updates=1, rounds=1)])
         sac = p3_sac_row(steps=50, learning_starts=300)
     else:
         rows = (p1_rows(steps=2000, rounds=5) + p2_rows(frames=100, rounds=3, task_names=RENDER_TASKS)
-                + [p3_drqv2_row(updates=5, rounds=3)])
+                + manipulation_p2_rows(frames=50, rounds=3) + [p3_drqv2_row(updates=5, rounds=3)])
         sac = p3_sac_row(steps=1000, learning_starts=1000)
     rows += [sac] if sac else []
     frame = to_frame(rows)
-    if args.p1_family and (args.out / "perf.csv").exists():
+    if (args.p1_family or args.manipulation) and (args.out / "perf.csv").exists():
         kept = pd.read_csv(args.out / "perf.csv")
-        kept = kept[~((kept.check == "P1") & (kept.family == args.p1_family))]
+        replaced = {args.p1_family} if args.p1_family else set(MANIPULATION_TASKS)
+        checks = ("P1",) if args.p1_family else ("P1", "P2")
+        kept = kept[~(kept.check.isin(checks) & kept.family.isin(replaced))]
         frame = pd.concat([kept, frame], ignore_index=True)
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write(args.out / "perf.csv", frame.to_csv(index=False))

@@ -27,14 +27,13 @@ import numpy as np
 # gymnasium-robotics prints a notice about its Adroit envs to stderr at import: not ours to show.
 with contextlib.redirect_stderr(io.StringIO()):
     import gymnasium_robotics
-from gymnasium_robotics.envs.franka_kitchen.kitchen_env import (  # noqa: E402
+from gymnasium_robotics.envs.franka_kitchen.kitchen_env import (
     BONUS_THRESH,
     OBS_ELEMENT_GOALS,
     OBS_ELEMENT_INDICES,
 )
 
-from tasks import TaskConfigError, plain  # noqa: E402
-from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: E402,F401
+from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
 
 gymnasium.register_envs(gymnasium_robotics)
 
@@ -202,12 +201,8 @@ class KitchenScene(Scene):
 
 
 def check(cfg) -> None:
-    cfg = plain(cfg)
-    if cfg["name"] not in TASKS:
-        raise TaskConfigError(f"unknown kitchen task {cfg['name']!r}; valid: {', '.join(TASKS)}")
-    check_cameras(cfg, "kitchen", CAMERAS)
+    check_task(cfg, "kitchen", "kitchen", TASKS, CAMERAS)
 
 
 def make(cfg, seed: int, evaluation: bool = False):
-    cfg = plain(cfg)
-    return make_env(KitchenScene(cfg), cfg, seed, evaluation)
+    return make_env(KitchenScene, cfg, seed, evaluation)

@@ -28,7 +28,7 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, Composite, Unbounded
 from torchrl.envs import CatFrames, EnvBase, TransformedEnv
 
-from tasks import TaskConfigError, render
+from tasks import TaskConfigError, plain, render
 
 OBS_MODES = ("state", "wrist", "fixed", "wrist+fixed")
 
@@ -106,8 +106,12 @@ def policy_cameras(cfg: dict, scene_cameras) -> list[str]:
     return [cfg["wrist_camera"]] * ("wrist" in mode) + [cfg["fixed_cameras"][0]] * ("fixed" in mode)
 
 
-def check_cameras(cfg: dict, family: str, cameras) -> None:
-    """The obs mode's cameras exist, and depth/segmentation are asked of cameras that have them."""
+def check_task(cfg, family: str, suite: str, names, cameras) -> None:
+    """The task exists in its suite (`names`), the obs mode's cameras exist, and depth and
+    segmentation are asked of cameras that have them."""
+    cfg = plain(cfg)
+    if cfg["name"] not in names:
+        raise TaskConfigError(f"unknown {suite} task {cfg['name']!r}; valid: {', '.join(names)}")
     name = f"{family}/{cfg['name']}"
     if cfg["render"] not in render.PROFILES:
         raise TaskConfigError(f"unknown render profile {cfg['render']!r}; valid: {', '.join(render.PROFILES)}")
@@ -253,8 +257,10 @@ class StackedEnv(TransformedEnv):
             return getattr(self.base_env, name)
 
 
-def make_env(scene: Scene, cfg: dict, seed: int, evaluation: bool = False):
-    env = ManipulationEnv(scene, cfg, seed=seed, evaluation=evaluation)
+def make_env(build_scene, cfg, seed: int, evaluation: bool = False):
+    """The env of a suite's task: `build_scene(cfg)` gives its Scene."""
+    cfg = plain(cfg)
+    env = ManipulationEnv(build_scene(cfg), cfg, seed=seed, evaluation=evaluation)
     if not env.pixel_cameras:
         return env
     return StackedEnv(env, CatFrames(N=int(cfg["frame_stack"]), dim=-3, in_keys=["pixels"]))

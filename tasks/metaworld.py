@@ -15,8 +15,7 @@ import metaworld  # noqa: F401  (registers Meta-World/MT1)
 import numpy as np
 from metaworld.env_dict import ALL_V3_ENVIRONMENTS
 
-from tasks import TaskConfigError, plain
-from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: F401
+from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
 
 TASKS = sorted(name.removesuffix("-v3").replace("-", "_") for name in ALL_V3_ENVIRONMENTS)
 PLANS = {   # (operator, object); a grasp stage is Meta-World's own `grasp_success`
@@ -89,12 +88,8 @@ class MetaWorldScene(Scene):
 
 
 def check(cfg) -> None:
-    cfg = plain(cfg)
-    if cfg["name"] not in TASKS:
-        raise TaskConfigError(f"unknown Meta-World task {cfg['name']!r}; valid: {', '.join(TASKS)}")
-    check_cameras(cfg, "metaworld", CAMERAS)
+    check_task(cfg, "metaworld", "Meta-World", TASKS, CAMERAS)
 
 
 def make(cfg, seed: int, evaluation: bool = False):
-    cfg = plain(cfg)
-    return make_env(MetaWorldScene(cfg), cfg, seed, evaluation)
+    return make_env(MetaWorldScene, cfg, seed, evaluation)

@@ -14,21 +14,21 @@ robot (or what it holds) touched an obstacle.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from collections import OrderedDict
 
 import numpy as np
 
+# isort: off
 from tasks.robosuite import CAMERAS, RobosuiteScene  # first: it imports robosuite quietly
-from robosuite.environments.manipulation.manipulation_env import ManipulationEnv  # noqa: I001
+from robosuite.environments.manipulation.manipulation_env import ManipulationEnv
 from robosuite.models.arenas import TableArena
 from robosuite.models.objects import BoxObject, CylinderObject
 from robosuite.models.tasks import ManipulationTask
 from robosuite.utils.mjcf_utils import find_elements
 from robosuite.utils.observables import Observable, sensor
 from robosuite.utils.placement_samplers import UniformRandomSampler
+# isort: on
 
-from tasks import TaskConfigError, plain
-from tasks.manipulation import OBS_MODES, check_cameras, make_env  # noqa: F401
+from tasks.manipulation import OBS_MODES, check_task, make_env  # noqa: F401
 
 TABLE_TOP = 0.8   # m: robosuite's table_offset height
 # Collision bits: obstacles collide with everything (1) and with the held leg (2); the leg, fixed
@@ -297,13 +297,13 @@ class ObstructedScene(RobosuiteScene):
 
 
 def check(cfg) -> None:
-    cfg = plain(cfg)
-    if cfg["name"] not in TASKS:
-        raise TaskConfigError(f"unknown obstructed task {cfg['name']!r}; valid: {', '.join(TASKS)}")
-    check_cameras(cfg, "obstructed", CAMERAS)
+    check_task(cfg, "obstructed", "obstructed", TASKS, CAMERAS)
+
+
+def make_args(name: str) -> tuple:
+    env, plan = TASKS[name]
+    return env, plan, {}
 
 
 def make(cfg, seed: int, evaluation: bool = False):
-    cfg = plain(cfg)
-    env, plan = TASKS[cfg["name"]]
-    return make_env(ObstructedScene(cfg, env, plan, {}), cfg, seed, evaluation)
+    return make_env(lambda cfg: ObstructedScene(cfg, *make_args(cfg["name"])), cfg, seed, evaluation)

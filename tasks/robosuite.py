@@ -17,15 +17,14 @@ import numpy as np
 # robosuite warns at import (no private macro file, optional packages) and at every make (controller
 # parts a single arm lacks); none of it concerns these tasks, and bad input must stay one line.
 logging.disable(logging.WARNING)
-import robosuite  # noqa: E402
+import robosuite
 
 logging.disable(logging.NOTSET)
 logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
-from robosuite.controllers import load_composite_controller_config  # noqa: E402
-from robosuite.environments.manipulation.pick_place import PickPlace  # noqa: E402
+from robosuite.controllers import load_composite_controller_config
+from robosuite.environments.manipulation.pick_place import PickPlace
 
-from tasks import TaskConfigError, plain  # noqa: E402
-from tasks.manipulation import OBS_MODES, Scene, check_cameras, free_body_poses, make_env, pose  # noqa: E402,F401
+from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
 
 
 class PickPlaceSubset(PickPlace):
@@ -194,18 +193,19 @@ class RobosuiteScene(Scene):
         self._obs = self.env._get_observations(force_update=True)
 
 
-def check(cfg) -> None:
-    cfg = plain(cfg)
-    if cfg["name"] not in TASKS:
-        raise TaskConfigError(f"unknown robosuite task {cfg['name']!r}; valid: {', '.join(TASKS)}")
-    check_cameras(cfg, "robosuite", CAMERAS)
-
-
 # The cameras of robosuite's single-arm scenes (the robot's two, then the arena's).
 CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview", "sideview")
 
 
+def check(cfg) -> None:
+    check_task(cfg, "robosuite", "robosuite", TASKS, CAMERAS)
+
+
+def make_args(name: str) -> tuple:
+    """RobosuiteScene's arguments after the config: environment class, plan, its kwargs."""
+    task = TASKS[name]
+    return task.env, task.plan, task.kwargs
+
+
 def make(cfg, seed: int, evaluation: bool = False):
-    cfg = plain(cfg)
-    task = TASKS[cfg["name"]]
-    return make_env(RobosuiteScene(cfg, task.env, task.plan, task.kwargs), cfg, seed, evaluation)
+    return make_env(lambda cfg: RobosuiteScene(cfg, *make_args(cfg["name"])), cfg, seed, evaluation)

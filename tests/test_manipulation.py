@@ -44,7 +44,7 @@ def test_builds_in_state_and_pixel_modes_and_steps(task):
     assert rollout["next", "pixels"].shape == (3, 3 * 2 * 3, 84, 84)    # frame stack x cameras x RGB
     assert rollout["next", "pixels"].dtype == torch.uint8
     assert rollout["next", "pixels"].float().std() > 5                 # an image, not a blank buffer
-    assert "proprio" in rollout["next"].keys()
+    assert "proprio" in rollout["next"]
 
 
 @pytest.mark.parametrize("task", TASKS)
@@ -202,7 +202,7 @@ def test_depth_intrinsics_and_pose_project_an_object_to_its_pixel(task, camera):
     world_to_camera = np.linalg.inv(td[f"camera_pose_{camera}"].double().numpy())
     in_camera = world_to_camera[:3, :3] @ position + world_to_camera[:3, 3]
     u, v, _ = td[f"intrinsics_{camera}"].double().numpy() @ (in_camera / in_camera[2])
-    u, v = int(round(u)), int(round(v))
+    u, v = round(u), round(v)
     parts = [b for b in range(len(env.body_names)) if _descends(env.scene.model, b, body)]
     window = td[f"segmentation_{camera}"][0, v - 2:v + 3, u - 2:u + 3]
     on_object = torch.isin(window, torch.tensor(parts))

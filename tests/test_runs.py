@@ -33,9 +33,12 @@ PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
          if _can_act(task, algo)]
 # The manipulation suites' E2E baselines on every task (PSL appendix §E): SAC from state, DrQ-v2
 # from the wrist and fixed cameras; every other algorithm on one task of each suite.
-PAIRS += [(task, "sac") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
-PAIRS += [(f"{task} task.obs=wrist+fixed", "drqv2") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
-PAIRS += [(task, algo) for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3", "obstructed/push")
+# Episodes of 50 steps keep their evaluations at smoke length.
+PAIRS += [(f"{task} task.horizon=50", "sac") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
+PAIRS += [(f"{task} task.horizon=50 task.obs=wrist+fixed", "drqv2") for task in TASK_CONFIGS
+          if task.startswith(MANIPULATION)]
+PAIRS += [(f"{task} task.horizon=50", algo) for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3",
+                                                         "obstructed/push")
           for algo in options("algo") if algo not in ("sac", "drqv2") and _can_act(task, algo)]
 
 
