@@ -23,12 +23,11 @@ from types import SimpleNamespace
 import mujoco
 import numpy as np
 import torch
-from omegaconf import DictConfig, OmegaConf
 from tensordict import TensorDict
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from tasks import TaskConfigError
+from tasks import TaskConfigError, plain
 
 OBS_MODES = ("state",)
 TASKS = ("navigation", "manipulation", "whole_body")
@@ -160,10 +159,6 @@ def build_mjcf(geometry: dict, base_control: str, arm_control: str, with_table: 
   <actuator>{''.join(actuators)}{arm_actuators}</actuator>
   <sensor><force name="ee_force" site="ee"/></sensor>
 </mujoco>"""
-
-
-def _plain(cfg) -> dict:
-    return OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
 
 
 def wrap_angle(angle):
@@ -679,7 +674,7 @@ ENVS = {"navigation": NavigationEnv, "navigation_active4": NavigationEnv, "navig
 
 
 def check(cfg) -> None:
-    cfg = _plain(cfg)
+    cfg = plain(cfg)
     if cfg["name"] not in ENVS:
         raise TaskConfigError(f"unknown kelo task {cfg['name']!r}; valid: {', '.join(ENVS)}")
     if cfg["base_control"] not in BASE_CONTROLS:
@@ -693,5 +688,5 @@ def check(cfg) -> None:
 
 
 def make(cfg, seed: int, evaluation: bool = False):
-    cfg = _plain(cfg)
+    cfg = plain(cfg)
     return ENVS[cfg["name"]](cfg, seed=seed, evaluation=evaluation)

@@ -9,7 +9,7 @@ robot: Sawyer
 controller: BASIC
 reward_shaping: true
 control_freq: 20
-horizon: 250                 # MoPA-RL's episode length for its Sawyer obstacle tasks (max_episode_steps)
+horizon: 250                 # MoPA-RL's run scripts (SawyerLiftObstacle-v0: max_episode_step 250); push and assembly take the same
 wrist_camera: robot0_eye_in_hand
 fixed_cameras: [agentview, sideview]
 metrics: [stages_done, obstacle_contacts]
