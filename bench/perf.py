@@ -200,8 +200,11 @@ def _manipulation_row(tasks, family, steps, rounds) -> Row:
     elif family == "metaworld":
         raw = type(ours.scene)(tasks.plain(cfg))
         raw.reset(0)
-        step, name = lambda: raw.env.step(raw.env.action_space.sample()), "Meta-World env.step"
-        steps = min(steps, 400)   # inside one 500-step episode: Meta-World raises past it
+
+        def step():   # Meta-World raises on a step past its 500-step limit: reset there
+            if raw.env.step(raw.env.action_space.sample())[3]:
+                raw.env.reset()
+        name = "Meta-World env.step"
     else:
         raw = type(ours.scene)(tasks.plain(cfg), *tasks.family_module(family).make_args(cfg["name"]))
         raw.reset(0)
