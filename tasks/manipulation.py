@@ -14,7 +14,7 @@ Every step carries `success` (latched: the task was solved at some step of the e
 robomimic and Meta-World count it), `stage_flags` (each plan stage's condition now, in the
 order of the PSL appendix's plans, §G), `stages_done` (stages completed in plan order, latched)
 and `object_poses` (position + wxyz quaternion of each of `env.object_names`: movable objects
-and targets, for stage checks; never part of the policy's input).
+and targets, for stage checks; part of the policy's vector input only with `task.object_obs`).
 """
 from __future__ import annotations
 
@@ -153,11 +153,12 @@ class ManipulationEnv(EnvBase):
                      stages_done=Unbounded(shape=(1,), dtype=torch.int64),
                      object_poses=Unbounded(shape=(len(self.object_names), 7), dtype=torch.float32),
                      **{name: Unbounded(shape=(1,), dtype=torch.float32) for name in scene.metric_names})
+        self.object_obs = bool(cfg.get("object_obs"))
         if self.pixel_cameras:
             specs["pixels"] = Bounded(0, 255, shape=(3 * len(self.pixel_cameras), size, size), dtype=torch.uint8)
-            specs["proprio"] = Unbounded(shape=scene.proprio().shape, dtype=torch.float32)
+            specs["proprio"] = Unbounded(shape=self._vector(scene.proprio()).shape, dtype=torch.float32)
         else:
-            specs["observation"] = Unbounded(shape=scene.state().shape, dtype=torch.float32)
+            specs["observation"] = Unbounded(shape=self._vector(scene.state()).shape, dtype=torch.float32)
         for camera in self.calibrated:
             specs[f"intrinsics_{camera}"] = Unbounded(shape=(3, 3), dtype=torch.float32)
             specs[f"camera_pose_{camera}"] = Unbounded(shape=(4, 4), dtype=torch.float32)
@@ -172,6 +173,12 @@ class ManipulationEnv(EnvBase):
         self.reward_spec = Unbounded(shape=(1,), dtype=torch.float32)
         self.done_spec = Composite(done=_flag(), terminated=_flag(), truncated=_flag())
         self._set_seed(seed)
+
+    def _vector(self, values: np.ndarray) -> np.ndarray:
+        """The policy's vector input; with `task.object_obs`, the privileged poses appended."""
+        if not self.object_obs:
+            return values
+        return np.concatenate([values, np.concatenate(list(self.scene.objects().values()))])
 
     @property
     def stage_names(self) -> tuple[str, ...]:
@@ -217,9 +224,9 @@ class ManipulationEnv(EnvBase):
             out["reward"] = torch.tensor([reward], dtype=torch.float32)
         if self.pixel_cameras:
             out["pixels"] = torch.from_numpy(np.concatenate([self.cameras.rgb(c) for c in self.pixel_cameras]))
-            out["proprio"] = torch.as_tensor(scene.proprio(), dtype=torch.float32)
+            out["proprio"] = torch.as_tensor(self._vector(scene.proprio()), dtype=torch.float32)
         else:
-            out["observation"] = torch.as_tensor(scene.state(), dtype=torch.float32)
+            out["observation"] = torch.as_tensor(self._vector(scene.state()), dtype=torch.float32)
         for camera in self.calibrated:
             out[f"intrinsics_{camera}"] = torch.from_numpy(self.cameras.intrinsics(camera))
             out[f"camera_pose_{camera}"] = torch.from_numpy(self.cameras.pose(camera))

@@ -47,6 +47,14 @@ def test_builds_in_state_and_pixel_modes_and_steps(task):
     assert "proprio" in rollout["next"]
 
 
+def test_object_poses_join_the_policy_input_only_when_asked():
+    plain, asked = make("robosuite/pick_place_can"), make("robosuite/pick_place_can", "task.object_obs=true")
+    extra = 7 * len(plain.object_names)
+    assert asked.observation_spec["observation"].shape[-1] == plain.observation_spec["observation"].shape[-1] + extra
+    td = asked.reset()
+    assert torch.allclose(td["observation"][-extra:], td["object_poses"].reshape(-1))
+
+
 @pytest.mark.parametrize("task", TASKS)
 def test_a_random_policy_does_not_succeed(task):
     env = make(task)

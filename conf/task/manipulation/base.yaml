@@ -5,6 +5,7 @@ image_size: 84
 render: fast                 # fast | default (tasks/render.py); train and evaluate under one profile
 depth: false                 # metric depth (m) of every fixed camera, with intrinsics and pose
 segmentation: false          # per-body instance ids of every fixed camera (env.body_names)
+object_obs: false            # append object_poses (privileged) to observation / proprio
 frame_stack: 3               # pixel modes: frames stacked on channels (DrQ-v2)
 action_repeat: 1             # control steps per agent step (PSL: 1 for PSL, 2 best for E2E, §D.3.2)
 terminate_on_success: false
