@@ -101,7 +101,8 @@ def pose(position, quaternion=(1.0, 0.0, 0.0, 0.0)) -> np.ndarray:
     return np.concatenate([np.asarray(position, dtype=float), np.asarray(quaternion, dtype=float)])
 
 
-def policy_cameras(cfg: dict, scene_cameras) -> list[str]:
+def policy_cameras(cfg: dict) -> list[str]:
+    """The cameras whose RGB the policy sees, wrist first."""
     mode = cfg["obs"]
     return [cfg["wrist_camera"]] * ("wrist" in mode) + [cfg["fixed_cameras"][0]] * ("fixed" in mode)
 
@@ -137,7 +138,7 @@ class ManipulationEnv(EnvBase):
         self.scene, self.cfg = scene, cfg
         self.horizon, self.action_repeat = int(cfg["horizon"]), int(cfg["action_repeat"])
         self.terminate_on_success = bool(cfg["terminate_on_success"])
-        self.pixel_cameras = policy_cameras(cfg, scene.cameras)
+        self.pixel_cameras = policy_cameras(cfg)
         self.calibrated = list(cfg["fixed_cameras"]) if (cfg.get("depth") or cfg.get("segmentation")) else []
         self.cameras = None
         if self.pixel_cameras or self.calibrated:
