@@ -42,6 +42,8 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
         metrics = [group.final_metric.iloc[0]]
         if first_eval.success_rate.notna().any():  # tasks without a success notion log NaN
             metrics.append("success_rate")
+        if metrics[0] == "success_rate":   # scored by success (manipulation): the return beside it
+            metrics[1:] = ["return_mean"]
         # With action repeat, x is frames: the unit the DrQ-v2 curves (and DMC papers) use.
         x = "frames" if (first_eval.frames != first_eval.env_steps).any() else "env_steps"
         fig, axes = plt.subplots(1, len(metrics), figsize=(5.5 * len(metrics), 4), squeeze=False)

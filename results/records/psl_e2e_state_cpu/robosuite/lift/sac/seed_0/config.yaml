@@ -4,6 +4,7 @@ task:
   render: fast
   depth: false
   segmentation: false
+  object_obs: false
   frame_stack: 3
   action_repeat: 1
   terminate_on_success: false
