@@ -111,6 +111,9 @@ class KitchenScene(Scene):
         self.ee_site = self.model.site("end_effector").id
         self.ctrl_low, self.ctrl_high = self.model.actuator_ctrlrange.T
         self.completed: set[str] = set()
+        sites = ("microhandle_site", "slide_site", "light_site", "knob1_site", "knob2_site", "knob3_site",
+                 "knob4_site", "hinge_site1", "hinge_site2", "kettle_site")
+        self.handle_sites = {name: self.model.site(name).id for name in sites}   # what the stages act on
 
     def reset(self, seed: int) -> None:   # upstream's start state is fixed; `seed` has nothing to draw
         mujoco.mj_resetData(self.model, self.data)
@@ -185,10 +188,8 @@ class KitchenScene(Scene):
         return len(self.completed) == len(self.stages)
 
     def objects(self) -> dict[str, np.ndarray]:
-        sites = ("microhandle_site", "slide_site", "light_site", "knob1_site", "knob2_site", "knob3_site",
-                 "knob4_site", "hinge_site1", "hinge_site2", "kettle_site")
         return {**free_body_poses(self.model, self.data),
-                **{name: pose(self.data.site_xpos[self.model.site(name).id]) for name in sites}}
+                **{name: pose(self.data.site_xpos[site]) for name, site in self.handle_sites.items()}}
 
     def extra_state(self) -> dict:
         return {"completed": sorted(self.completed), "ctrl": self.data.ctrl.copy(),

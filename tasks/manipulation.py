@@ -148,7 +148,7 @@ class ManipulationEnv(EnvBase):
         self.body_names = [scene.model.body(b).name for b in range(scene.model.nbody)]
         scene.reset(0)
         self.object_names = list(scene.objects())
-        self.ep = SimpleNamespace(t=0, success=False, stages_done=0)
+        self.ep = SimpleNamespace(t=0, success=False, stages_done=0, flags=scene.stage_flags())
         n_stages, size = len(scene.stage_names), int(cfg["image_size"])
         specs = dict(success=_flag(), stage_flags=_flag(n_stages),
                      stages_done=Unbounded(shape=(1,), dtype=torch.int64),
@@ -157,9 +157,11 @@ class ManipulationEnv(EnvBase):
         self.object_obs = bool(cfg.get("object_obs"))
         if self.pixel_cameras:
             specs["pixels"] = Bounded(0, 255, shape=(3 * len(self.pixel_cameras), size, size), dtype=torch.uint8)
-            specs["proprio"] = Unbounded(shape=self._vector(scene.proprio()).shape, dtype=torch.float32)
+            specs["proprio"] = Unbounded(shape=self._vector(scene.proprio(), scene.objects()).shape,
+                                         dtype=torch.float32)
         else:
-            specs["observation"] = Unbounded(shape=self._vector(scene.state()).shape, dtype=torch.float32)
+            specs["observation"] = Unbounded(shape=self._vector(scene.state(), scene.objects()).shape,
+                                             dtype=torch.float32)
         for camera in self.calibrated:
             specs[f"intrinsics_{camera}"] = Unbounded(shape=(3, 3), dtype=torch.float32)
             specs[f"camera_pose_{camera}"] = Unbounded(shape=(4, 4), dtype=torch.float32)
@@ -175,11 +177,11 @@ class ManipulationEnv(EnvBase):
         self.done_spec = Composite(done=_flag(), terminated=_flag(), truncated=_flag())
         self._set_seed(seed)
 
-    def _vector(self, values: np.ndarray) -> np.ndarray:
+    def _vector(self, values: np.ndarray, objects: dict) -> np.ndarray:
         """The policy's vector input; with `task.object_obs`, the privileged poses appended."""
         if not self.object_obs:
             return values
-        return np.concatenate([values, np.concatenate(list(self.scene.objects().values()))])
+        return np.concatenate([values, *objects.values()])
 
     @property
     def stage_names(self) -> tuple[str, ...]:
@@ -191,7 +193,7 @@ class ManipulationEnv(EnvBase):
 
     def _reset(self, tensordict=None, **kwargs):
         self.scene.reset(int(self.rng.integers(2**31)))
-        self.ep = SimpleNamespace(t=0, success=False, stages_done=0)
+        self.ep = SimpleNamespace(t=0, success=False, stages_done=0, flags=self.scene.stage_flags())
         return self._observe(reward=None, terminated=False)
 
     def _step(self, tensordict):
@@ -206,7 +208,8 @@ class ManipulationEnv(EnvBase):
         return self._observe(reward=reward, terminated=self.terminate_on_success and self.ep.success)
 
     def _update_progress(self) -> None:
-        flags = self.scene.stage_flags()
+        # The step's stage flags, kept for its observation: robosuite's cost contact checks.
+        self.ep.flags = flags = self.scene.stage_flags()
         # A stage counts once its condition holds after the stages before it are done.
         while self.ep.stages_done < len(flags) and flags[self.ep.stages_done]:
             self.ep.stages_done += 1
@@ -215,9 +218,10 @@ class ManipulationEnv(EnvBase):
     def _observe(self, reward, terminated: bool) -> TensorDict:
         scene, ep = self.scene, self.ep
         truncated = not terminated and ep.t >= self.horizon
-        out = {"success": torch.tensor([ep.success]), "stage_flags": torch.tensor(scene.stage_flags(), dtype=torch.bool),
+        objects = scene.objects()
+        out = {"success": torch.tensor([ep.success]), "stage_flags": torch.tensor(ep.flags, dtype=torch.bool),
                "stages_done": torch.tensor([ep.stages_done]),
-               "object_poses": torch.as_tensor(np.stack(list(scene.objects().values())), dtype=torch.float32),
+               "object_poses": torch.as_tensor(np.stack(list(objects.values())), dtype=torch.float32),
                "done": torch.tensor([terminated or truncated]), "terminated": torch.tensor([terminated]),
                "truncated": torch.tensor([truncated])}
         out.update({name: torch.tensor([value], dtype=torch.float32) for name, value in scene.metrics().items()})
@@ -225,9 +229,9 @@ class ManipulationEnv(EnvBase):
             out["reward"] = torch.tensor([reward], dtype=torch.float32)
         if self.pixel_cameras:
             out["pixels"] = torch.from_numpy(np.concatenate([self.cameras.rgb(c) for c in self.pixel_cameras]))
-            out["proprio"] = torch.as_tensor(self._vector(scene.proprio()), dtype=torch.float32)
+            out["proprio"] = torch.as_tensor(self._vector(scene.proprio(), objects), dtype=torch.float32)
         else:
-            out["observation"] = torch.as_tensor(self._vector(scene.state()), dtype=torch.float32)
+            out["observation"] = torch.as_tensor(self._vector(scene.state(), objects), dtype=torch.float32)
         for camera in self.calibrated:
             out[f"intrinsics_{camera}"] = torch.from_numpy(self.cameras.intrinsics(camera))
             out[f"camera_pose_{camera}"] = torch.from_numpy(self.cameras.pose(camera))

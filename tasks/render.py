@@ -84,8 +84,8 @@ class Cameras:
             while model.body_parentid[root] != 0:
                 root = model.body_parentid[root]
             behind = [g for g in range(model.ngeom) if model.geom_contype[g] == 0 == model.geom_conaffinity[g]
-                      and _descends(model, model.geom_bodyid[g], root)
-                      and not _descends(model, model.geom_bodyid[g], mount)]
+                      and descends(model, model.geom_bodyid[g], root)
+                      and not descends(model, model.geom_bodyid[g], mount)]
             model.geom_group[behind] = self.HIDDEN_GROUP
         for name, option in self._options.items():
             option.geomgroup[self.HIDDEN_GROUP] = int(model.cam_bodyid[self.ids[name]] == 0)
@@ -134,7 +134,8 @@ class Cameras:
         self._rgb = self._depth = self._segmentation = None
 
 
-def _descends(model, body: int, ancestor: int) -> bool:
+def descends(model, body: int, ancestor: int) -> bool:
+    """Whether `body` is `ancestor` or lies below it in the kinematic tree."""
     while body != ancestor and body != 0:
         body = model.body_parentid[body]
     return body == ancestor

@@ -108,6 +108,7 @@ class RobosuiteScene(Scene):
         self.wrist_camera = next(name for name in names if name.endswith("eye_in_hand"))
         self.cameras = (self.wrist_camera, *[name for name in names if name != self.wrist_camera])
         self._obs = None
+        self._objects = {obj.name.lower(): obj for obj in self.env.model.mujoco_objects}
 
     def reset(self, seed: int) -> None:
         # robosuite draws placements and joint noise from env.rng, which its samplers hold: reseed in place.
@@ -131,10 +132,6 @@ class RobosuiteScene(Scene):
     def success(self) -> bool:
         return bool(self.env._check_success())
 
-    def _object(self, name: str):
-        objects = {obj.name.lower(): obj for obj in self.env.model.mujoco_objects}
-        return objects[name]
-
     def stage_flags(self) -> list[bool]:
         if len(self.plan) == 1:   # a one-stage plan ends when the task does
             return [self.success()]
@@ -142,7 +139,7 @@ class RobosuiteScene(Scene):
         flags = []
         for operator, target in self.plan:
             if operator == "grasp":
-                flags.append(bool(self.env._check_grasp(self.env.robots[0].gripper, self._object(target).contact_geoms)))
+                flags.append(bool(self.env._check_grasp(self.env.robots[0].gripper, self._objects[target].contact_geoms)))
             else:
                 flags.append(bool(self._placed()[self._index(target)]))
         return flags

@@ -9,6 +9,7 @@ from torchrl.envs.utils import check_env_specs
 
 import tasks
 from bench.config import options
+from tasks.render import descends
 from tests.conftest import compose_cfg
 
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
@@ -211,18 +212,12 @@ def test_depth_intrinsics_and_pose_project_an_object_to_its_pixel(task, camera):
     in_camera = world_to_camera[:3, :3] @ position + world_to_camera[:3, 3]
     u, v, _ = td[f"intrinsics_{camera}"].double().numpy() @ (in_camera / in_camera[2])
     u, v = round(u), round(v)
-    parts = [b for b in range(len(env.body_names)) if _descends(env.scene.model, b, body)]
+    parts = [b for b in range(len(env.body_names)) if descends(env.scene.model, b, body)]
     window = td[f"segmentation_{camera}"][0, v - 2:v + 3, u - 2:u + 3]
     on_object = torch.isin(window, torch.tensor(parts))
     assert on_object.any(), f"{name} not at its projected pixel ({u}, {v}): {window.unique().tolist()}"
     depth = td[f"depth_{camera}"][0, v - 2:v + 3, u - 2:u + 3][on_object].double().min().item()   # front face
     assert in_camera[2] - 0.2 < depth <= in_camera[2] + 0.01   # within the object's size of its origin
-
-
-def _descends(model, body, ancestor) -> bool:
-    while body not in (ancestor, 0):
-        body = model.body_parentid[body]
-    return body == ancestor
 
 
 def test_fast_profile_wrist_image_matches_with_the_arm_drawn():
