@@ -94,6 +94,7 @@ class Hierarchical(Algorithm):
             self.nav, self.man = PPO(cfg["low"], nav_obs, nav_space), PPO(cfg["low"], man_obs, man_space)
         self.frames_per_batch = int(cfg["frames_per_batch"])
         self._open_option = None   # the high-level transition of an option still running at a batch end
+        self._episode_sums = [0.0, 0.0, 0.0]   # high, nav, man returns of the episode running at a batch end
         self.updates = 0
 
     # ------------------------------------------------------------------------------------ act
@@ -119,7 +120,7 @@ class Hierarchical(Algorithm):
 
     # --------------------------------------------------------------------------------- update
     def update(self, batch: TensorDictBase) -> dict[str, float]:
-        metrics = {}
+        metrics = self._level_returns(batch)
         option = batch["hrl_option"].reshape(-1)
         done = batch["next", "done"].reshape(-1)
         decision = batch["hrl_decision"].reshape(-1)
@@ -141,6 +142,24 @@ class Hierarchical(Algorithm):
             metrics.update({f"high_{k}": v for k, v in self.high.update(high).items()})
         self.updates = self.high.updates + self.nav.updates + self.man.updates
         return metrics
+
+    def _level_returns(self, batch) -> dict[str, float]:
+        """Table VIII: each level's return, averaged over the episodes that ended in this batch: the
+        high level's (its weighted share of the chosen level's reward) and each low level's own
+        rewards over the steps it acted."""
+        option = batch["hrl_option"].reshape(-1)
+        nav = torch.where(option == NAV, batch["next", "reward_nav"].reshape(-1), 0.0).double()
+        man = torch.where(option == MAN, batch["next", "reward_man"].reshape(-1), 0.0).double()
+        rewards = torch.stack([self.weights[NAV] * nav + self.weights[MAN] * man, nav, man], -1)
+        finished, start = [], 0
+        for end in batch["next", "done"].reshape(-1).nonzero().flatten().tolist():
+            finished.append([s + float(r) for s, r in zip(self._episode_sums, rewards[start:end + 1].sum(0))])
+            self._episode_sums, start = [0.0, 0.0, 0.0], end + 1
+        self._episode_sums = [s + float(r) for s, r in zip(self._episode_sums, rewards[start:].sum(0))]
+        if not finished:
+            return {}
+        means = torch.tensor(finished).mean(0).tolist()
+        return dict(zip(("high_return", "nav_return", "man_return"), means))
 
     @staticmethod
     def _level_batch(batch, mask, level_key, obs_key, reward_key, run_ends) -> TensorDict:
@@ -189,12 +208,13 @@ class Hierarchical(Algorithm):
     # --------------------------------------------------------------------------------- resume
     def state_dict(self):
         return {"high": self.high.state_dict(), "nav": self.nav.state_dict(), "man": self.man.state_dict(),
-                "open_option": self._open_option}
+                "open_option": self._open_option, "episode_sums": self._episode_sums}
 
     def load_state_dict(self, state):
         for key in ("high", "nav", "man"):
             getattr(self, key).load_state_dict(state[key])
         self._open_option = state["open_option"]
+        self._episode_sums = state.get("episode_sums", [0.0, 0.0, 0.0])
         self.updates = self.high.updates + self.nav.updates + self.man.updates
 
 

@@ -1,7 +1,10 @@
 """PPO with a clipped surrogate (Schulman et al. 2017) on TorchRL.
 
 GAE advantages, a clipped policy ratio, an entropy bonus and a value loss, over `epochs` passes of
-minibatches of each collected batch. Continuous actions use a Gaussian head, tanh-squashed into
+minibatches of each collected batch. `obs_norm: true` standardises observations by running
+statistics of every batch learned from, as most PPO implementations do for MuJoCo; `reward_clip: c`
+learns from rewards clipped to [-c, c] (Mnih et al. 2015), so that rare large terminal rewards
+do not drown a small dense one in the critic's error (the run still reports the task's rewards). Continuous actions use a Gaussian head, tanh-squashed into
 the action bounds (`policy_output: tanh`) or unsquashed and clipped by the env (`linear`; the
 whole-body thesis compares both); discrete actions use a categorical head.
 """
@@ -51,6 +54,38 @@ def _policy(cfg, obs_dim, action_spec) -> ProbabilisticActor:
                               return_log_prob=True, default_interaction_type=InteractionType.RANDOM)
 
 
+class RunningNorm(torch.nn.Module):
+    """Observations standardised by the running mean and variance of all batches learned from.
+
+    TorchRL's VecNorm does this as an env transform; here the statistics belong to the policy, so
+    that a saved policy carries them wherever it is loaded (the pretrained levels of the hierarchy).
+    They change only after an update, so a batch is learned from with the statistics it was
+    collected under (the PPO ratio starts at 1)."""
+
+    def __init__(self, dim: int):
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(dim))
+        self.register_buffer("var", torch.ones(dim))
+        self.register_buffer("count", torch.tensor(0.0))
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        if self.count == 0:
+            return obs
+        # The floor on the spread keeps a near-constant input (a held joint's jitter) near zero
+        # instead of blowing its noise up to unit scale.
+        return ((obs - self.mean) / (self.var + 1e-4).sqrt()).clamp(-10.0, 10.0)
+
+    def update(self, obs: torch.Tensor) -> None:
+        """Merge a batch's moments into the running ones (Chan et al.'s parallel variance)."""
+        obs = obs.reshape(-1, obs.shape[-1]).double()
+        n, mean, var = obs.shape[0], obs.mean(0), obs.var(0, unbiased=False)
+        total = self.count + n
+        delta = mean - self.mean
+        self.var.copy_((self.var * self.count + var * n + delta ** 2 * self.count * n / total) / total)
+        self.mean.copy_(self.mean + delta * n / total)
+        self.count.copy_(total)
+
+
 VECTOR_ENVS = True  # GAE runs along the last (time) dim of a [num_envs, time] batch
 
 
@@ -71,14 +106,34 @@ class PPO(Algorithm):
         self.frames_per_batch = int(cfg["frames_per_batch"])
         self.epochs, self.minibatch_size = int(cfg["epochs"]), int(cfg["minibatch_size"])
         self.max_grad_norm = float(cfg["max_grad_norm"])
+        self.obs_norm = RunningNorm(obs_dim) if cfg.get("obs_norm", False) else None
+        self.reward_clip = cfg.get("reward_clip", None)
         self.updates = 0
+
+    def _normalised(self, td: TensorDictBase, *keys) -> TensorDictBase:
+        """`td` with its observations standardised (a shallow copy: the collected batch keeps
+        the raw ones)."""
+        if self.obs_norm is None:
+            return td
+        td = td.clone(False)
+        for key in keys:
+            td.set(key, self.obs_norm(td.get(key)))
+        return td
 
     def act(self, td, explore: bool):
         mode = InteractionType.RANDOM if explore else InteractionType.DETERMINISTIC
         with torch.no_grad(), set_interaction_type(mode):
-            return self.actor(td)
+            if self.obs_norm is None:
+                return self.actor(td)
+            out = self.actor(self._normalised(td, "observation"))
+        return td.update(out.exclude("observation"))
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
+        raw = batch["observation"]
+        batch = self._normalised(batch, "observation", ("next", "observation"))
+        if self.reward_clip is not None:
+            batch = batch.clone(False)
+            batch["next", "reward"] = batch["next", "reward"].clamp(-self.reward_clip, self.reward_clip)
         with torch.no_grad():
             self.advantage(batch)                   # time-ordered batch: GAE over its episodes
         flat = batch.reshape(-1)
@@ -95,16 +150,21 @@ class PPO(Algorithm):
                 metrics = {k: float(losses[k].detach()) for k in
                            ("loss_objective", "loss_critic", "loss_entropy", "entropy")
                            if k in losses.keys()}
+        if self.obs_norm is not None:
+            self.obs_norm.update(raw)
         return metrics
 
     def state_dict(self):
         return {"loss": self.loss.state_dict(), "optimizer": self.optimizer.state_dict(),
-                "updates": self.updates}
+                "updates": self.updates,
+                "obs_norm": None if self.obs_norm is None else self.obs_norm.state_dict()}
 
     def load_state_dict(self, state):
         self.loss.load_state_dict(state["loss"])
         self.optimizer.load_state_dict(state["optimizer"])
         self.updates = state["updates"]
+        if self.obs_norm is not None:
+            self.obs_norm.load_state_dict(state["obs_norm"])
 
 
 def incompatibility(observation_spec, action_spec):

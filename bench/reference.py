@@ -28,14 +28,31 @@ def experiment_tables() -> dict[str, list[dict]]:
     return tables
 
 
-def experiment_sweeps(name: str) -> list[dict]:
-    """The sweeps an experiment runs: its `sweeps:` list (each a Hydra sweep of its own, since one
-    Hydra sweep is a cartesian product), or [] for the one sweep of its `hydra.sweeper.params`."""
+def _experiment(name: str):
     for path in sorted((CONF_DIR / "experiment").glob("*.yaml")):
         cfg = OmegaConf.load(path)
         if cfg.get("name", path.stem) == name:
-            return OmegaConf.to_container(cfg.sweeps) if cfg.get("sweeps") else []
-    return []
+            return cfg
+    return OmegaConf.create({})
+
+
+def experiment_sweeps(name: str) -> list[dict]:
+    """The sweeps an experiment runs: its `sweeps:` list (each a Hydra sweep of its own, since one
+    Hydra sweep is a cartesian product), or [] for the one sweep of its `hydra.sweeper.params`."""
+    cfg = _experiment(name)
+    return OmegaConf.to_container(cfg.sweeps) if cfg.get("sweeps") else []
+
+
+def experiment_table_files(name: str) -> dict[str, list[str]]:
+    """Extra table files an experiment writes, one per paper table (`table_files: {wbm_tab4: [IV]}`):
+    each holds the rows whose reference is in those paper tables (a row without a reference
+    names its table in `in_table`)."""
+    cfg = _experiment(name)
+    return OmegaConf.to_container(cfg.table_files) if cfg.get("table_files") else {}
+
+
+def paper_table_of(row: dict) -> str | None:
+    return (row.get("paper") or {}).get("table") or row.get("in_table")
 
 
 def paper_refs() -> dict[tuple[str, str, str], dict]:

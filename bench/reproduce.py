@@ -3,7 +3,8 @@
 Runs the sweep an experiment config declares (through bench.train, so resume and failure records
 work as for any sweep), keeps the small record files of every run under
 <root>/records/<name>/<task>/<algo>/seed_<n>/, and writes <root>/tables/<name>.{csv,md} (paper
-value, ours as IQM with 95% CI over n seeds, verdict), the leaderboard and the plots.
+value, ours as IQM with 95% CI over n seeds, verdict), one file per paper table where the
+experiment lists them (`table_files`), the leaderboard and the plots.
 Extra overrides go to the sweep, e.g. `hydra/launcher=local` to use both cores, or `budget=smoke`.
 """
 from __future__ import annotations
@@ -21,9 +22,11 @@ from bench.record import RECORD_FILES, atomic_write
 from bench.reference import (
     PROJECT_ROOT,
     experiment_sweeps,
+    experiment_table_files,
     experiment_tables,
     load_paper_table,
     paper_spread,
+    paper_table_of,
     paper_value,
     verdict,
 )
@@ -51,7 +54,8 @@ def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
         finals = table_row_values(mine, spec)
         paper, source = paper_value(spec.get("paper"), paper_table)
         spread = paper_spread(spec.get("paper"), paper_table)
-        metric = spec["metric"] + (f" @ {int(spec['frame'])} frames" if "frame" in spec else "")
+        metric = spec["metric"] + (f" @ {int(spec['frame'])} frames" if "frame" in spec else "") + \
+            (" (training, last 10%)" if spec.get("from") == "train" else "")
         row = {"task": spec["task"], "algo": spec.get("label", spec["algo"]), "metric": metric,
                "paper_value": paper, "paper_low": spread[0] if spread else None,
                "paper_high": spread[1] if spread else None, "paper_source": source,
@@ -127,6 +131,11 @@ def main(argv=None) -> int:
     atomic_write(tables_dir / f"{name}.csv", table.to_csv(index=False))
     atomic_write(tables_dir / f"{name}.md", to_markdown(table, name))
     print(to_markdown(table, name))
+    specs = experiment_tables()[name]
+    for file, paper_tables in experiment_table_files(name).items():
+        part = table[[paper_table_of(spec) in paper_tables for spec in specs]]
+        atomic_write(tables_dir / f"{file}.csv", part.to_csv(index=False))
+        atomic_write(tables_dir / f"{file}.md", to_markdown(part, file))
     leaderboard.main(["--records", str(args.root / "records"), "--out",
                       str(args.root / "leaderboard.csv")])
     plots.main(["--records", str(args.root / "records"), "--out", str(args.plots)])

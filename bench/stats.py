@@ -107,9 +107,19 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
     """One value per run for a row of an experiment's `table:` (runs of that task and algo): the
     final `metric` of each completed run, or with `frame: N` the metric at evaluation frame N of
     every run whose eval.csv reached it (completed or interrupted, to be resumed): the same point
-    of every learning curve, as the official curves are compared."""
+    of every learning curve, as the official curves are compared. With `from: train`, the mean of
+    a training scalar (train.csv) over the last 10% of each completed run's steps: a paper's
+    "average training return" at the end of training."""
     runs = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])]
     metric = spec["metric"]
+    if spec.get("from") == "train":
+        values = []
+        for run_dir in runs[runs.status == "completed"].run_dir:
+            curve = pd.read_csv(Path(run_dir) / "train.csv")
+            if metric in curve and len(curve):
+                tail = curve[curve.env_steps > 0.9 * curve.env_steps.max()][metric].dropna()
+                values += [float(tail.mean())] if len(tail) else []
+        return values
     if "frame" not in spec:
         return [f[metric] for f in runs[runs.status == "completed"].final_metrics if metric in f]
     values = []

@@ -227,7 +227,16 @@ def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_shar
     assert high["next", "done"].reshape(-1).tolist() == [False, False, True]
     torch.testing.assert_close(high["next", "observation"][0], batch["obs_high"][20])
     assert algo._open_option is not None   # carried into the next update
-    assert all(np.isfinite(list(algo.update(batch).values())))
+    # Table VIII's per-level returns: the one episode that ended (steps 0-49), each level over
+    # the steps it acted; the running episode's sums carry into the next batch.
+    nav = torch.where(option == 0, batch["next", "reward_nav"].reshape(-1), 0.0)
+    man = torch.where(option == 1, batch["next", "reward_man"].reshape(-1), 0.0)
+    metrics = algo.update(batch)
+    assert metrics["high_return"] == pytest.approx(float(per_step[:50].sum()), abs=1e-4)
+    assert metrics["nav_return"] == pytest.approx(float(nav[:50].sum()), abs=1e-4)
+    assert metrics["man_return"] == pytest.approx(float(man[:50].sum()), abs=1e-4)
+    assert algo._episode_sums[1] == pytest.approx(float(nav[50:].sum()), abs=1e-4)
+    assert all(np.isfinite(list(metrics.values())))
 
 
 def test_pretrained_hierarchy_runs_over_finished_low_level_runs(tmp_path):

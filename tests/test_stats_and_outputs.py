@@ -140,5 +140,44 @@ def test_experiments_list_their_sweeps():
     from bench.reference import experiment_sweeps
     assert experiment_sweeps("ur10_tab4_5") == []          # one sweep, from hydra.sweeper.params
     sweeps = experiment_sweeps("wbm_tab4_5")
-    assert {"task": "kelo/navigation", "algo": "ppo,ppo_linear"} in sweeps
+    assert {"task": "kelo/navigation", "algo": "ppo,ppo_linear", "seed": "0,1,2,3,4"} in sweeps
     assert any(s["algo"] == "sac" and "budget.total_steps" in s for s in sweeps)
+
+
+def _write_whole_body_run(root: Path, algo: str, seed: int, high_returns):
+    run = root / "wbm_tab8_9" / "kelo" / "whole_body" / algo / f"seed_{seed}"
+    run.mkdir(parents=True)
+    steps = [20000 * (i + 1) for i in range(len(high_returns))]
+    pd.DataFrame({"env_steps": steps, "updates": steps, "high_return": high_returns,
+                  "nav_return": [1.0] * len(steps), "man_return": [2.0] * len(steps)}
+                 ).to_csv(run / "train.csv", index=False)
+    final = {"frames": steps[-1], "env_steps": steps[-1], "updates": steps[-1], "episodes": 9, "wall_s": 1.0,
+             "return_mean": 1.0, "return_std": 0.0, "success_rate": 0.0, "ep_len_mean": 2000.0,
+             "n_episodes": 5, "final_error": 0.5 + seed, "ee_trajectory_length": 2.0, "reached": 0.0}
+    pd.DataFrame([{**final, "frames": 0, "env_steps": 0, "episodes": 0}, final]).to_csv(run / "eval.csv", index=False)
+    (run / "summary.json").write_text(json.dumps(
+        {"status": "completed", "task": "kelo/whole_body", "algo": algo, "seed": seed, "budget": "cpu",
+         "experiment": "wbm_tab8_9", "final_metric": "final_error", "final_metrics": final,
+         "metric_goals": {"final_error": "min"}, "env_steps": steps[-1], "wall_s": 1.0}))
+
+
+def test_training_rows_average_the_last_tenth_and_tables_split_by_paper_table(tmp_path):
+    from bench.stats import load_runs, table_row_values
+    root = tmp_path / "records"
+    # 20 logged rows: the last 10% of the steps are the last two (380k and 400k).
+    for seed in (0, 1):
+        _write_whole_body_run(root, "hrl_pretrained", seed, [0.0] * 18 + [10.0 + seed, 20.0 + seed])
+    runs = load_runs(root)
+    spec = {"task": "kelo/whole_body", "algo": "hrl_pretrained", "metric": "high_return", "from": "train"}
+    assert sorted(table_row_values(runs, spec)) == [15.0, 16.0]
+    assert reproduce.main(["experiment=wbm_tab8_9", "--no-run", "--root", str(tmp_path),
+                           "--plots", str(tmp_path / "plots")]) == 0
+    tables = tmp_path / "tables"
+    whole, viii, ix = (pd.read_csv(tables / f"{name}.csv") for name in ("wbm_tab8_9", "wbm_tab8", "wbm_tab9"))
+    assert len(viii) + len(ix) == len(whole)
+    assert set(viii.metric.str.split(" ").str[0]) == {"high_return", "man_return", "nav_return"}
+    assert "final_error" in set(ix.metric) and "high_return" not in set(ix.metric.str.split(" ").str[0])
+    high = viii[viii.algo == "HRL-pretrained high level"].iloc[0]
+    assert high.n_seeds == 2 and high.paper_value == pytest.approx(14.3) and high["mean"] == pytest.approx(15.5)
+    assert "(training, last 10%)" in high.metric
+    assert (tables / "wbm_tab8.md").read_text().startswith("# wbm_tab8: ours vs paper")

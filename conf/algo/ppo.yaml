@@ -14,3 +14,5 @@ frames_per_batch: 2048       # frames collected per update
 epochs: 10
 minibatch_size: 64
 max_grad_norm: 0.5
+obs_norm: false              # standardise observations by running statistics (see algos/ppo.py)
+reward_clip: null            # learn from rewards clipped to [-c, c] (see algos/ppo.py)

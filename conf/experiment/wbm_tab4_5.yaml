@@ -19,16 +19,20 @@ hydra:
       seed: 0,1
 
 # One Hydra sweep is a cartesian product; these are the thesis's seven settings. On 2 cores the
-# active-wheel settings (which failed in the thesis) and SAC get one seed, and SAC 40% of PPO's
-# steps: it updates every step and is several times slower per step here.
+# passive PPO settings get 5 seeds, the active-wheel ones (which failed in the thesis) 3, and SAC
+# 2 seeds at 40% of PPO's steps: it updates every step and is ~30x slower per step here.
 sweeps:
-  - {task: kelo/navigation, algo: "ppo,ppo_linear"}
-  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: 0}
-  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000, seed: 0}
+  - {task: kelo/navigation, algo: "ppo,ppo_linear", seed: "0,1,2,3,4"}
+  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: "0,1,2"}
+  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000, seed: "0,1"}
 
 # Our return is the final deterministic evaluation on Table V's four goals (5, 5, 5.94 and 5.94 m
 # away: at most 25, 25, 25.94, 25.94 with the +20 goal bonus); the thesis's Table IV return is its
 # training average on 6 m goals (at most 26). Read the rows as "reaches the goal or not".
+# One table file per thesis table (results/tables/<file>.{csv,md}), beside the experiment's own.
+table_files:
+  wbm_tab4: [IV]
+  wbm_tab5: [V]
 table:
   - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: return_mean,
      paper: {source: wbm_thesis, table: IV, method: PPO-tanh passive, task: navigation, metric: average_return}}

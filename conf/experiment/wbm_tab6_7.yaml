@@ -12,14 +12,28 @@ algo:
   hidden: [64, 64]           # Table II
   frames_per_batch: 4000     # Table II
   minibatch_size: 500
+  # Eq. (9) pays +-100 once and ~0.003 per step for closing in: the critic's error on the rare
+  # +-100 drowns the dense term, and PPO learns only to keep clear of the table (0 of 20 reached
+  # at 600k steps, reward unclipped). Learning from rewards clipped to [-1, 1], on standardised
+  # inputs, with an entropy bonus, it reached 8 of 20 at 300k (kelo probes). Returns are eq. (9)'s.
+  reward_clip: 1.0
+  obs_norm: true
+  entropy_coeff: 0.01
 
 hydra:
   sweeper:
     params:
-      task: kelo/manipulation,kelo/manipulation_velocity
       algo: ppo
-      seed: 0
 
+# Position control, the thesis's main result, on 3 seeds; velocity control on one (2 cores).
+sweeps:
+  - {task: kelo/manipulation, seed: "0,1,2"}
+  - {task: kelo/manipulation_velocity, seed: 0}
+
+# One table file per thesis table (results/tables/<file>.{csv,md}), beside the experiment's own.
+table_files:
+  wbm_tab6: [VI]
+  wbm_tab7: [VII]
 table:
   - {task: kelo/manipulation, algo: ppo, label: PPO position control, metric: return_mean,
      paper: {source: wbm_thesis, table: VI, method: PPO position control, task: manipulation, metric: average_return}}

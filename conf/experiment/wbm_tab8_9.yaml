@@ -11,12 +11,19 @@ name: wbm_tab8_9
 threads: 1
 algo:
   frames_per_batch: 4000     # Table II
+  # Every PPO learner (the flat policy, each level of the hierarchy) learns as the manipulation
+  # policies of wbm_tab6_7 do: rewards clipped to [-1, 1], standardised inputs, an entropy bonus.
+  reward_clip: 1.0
+  obs_norm: true
+  entropy_coeff: 0.01
+  high: {reward_clip: 1.0, obs_norm: true, entropy_coeff: 0.01}
+  low: {reward_clip: 1.0, obs_norm: true, entropy_coeff: 0.01}
 
 hydra:
   sweeper:
     params:
       task: kelo/whole_body
-      seed: 0
+      seed: 0,1
 
 sweeps:
   - {algo: hrl_pretrained,
@@ -24,9 +31,21 @@ sweeps:
      algo.man_run: "results/runs/wbm_tab6_7/kelo/manipulation/ppo/seed_${seed}"}
   - {algo: "hrl_joint,ppo"}
 
-# Our return is the episode's flat reward (eq. 9 plus eq. 12's penalties), the same for every
-# policy; the thesis's Table VIII reports each level's own return, so only Table IX is compared.
+# Table VIII is each level's average training return (train.csv's high_return, nav_return,
+# man_return: the mean over the last 10% of training); Table IX the final evaluation from 2.5 m.
+# One table file per thesis table (results/tables/<file>.{csv,md}), beside the experiment's own.
+table_files:
+  wbm_tab8: [VIII]
+  wbm_tab9: [IX]
 table:
+  - {task: kelo/whole_body, algo: hrl_pretrained, label: HRL-pretrained high level, metric: high_return, from: train,
+     paper: {source: wbm_thesis, table: VIII, method: HRL high-level (pre-trained low-level), task: whole-body, metric: average_return}}
+  - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent high level, metric: high_return, from: train,
+     paper: {source: wbm_thesis, table: VIII, method: HRL high-level (multi-agent), task: whole-body, metric: average_return}}
+  - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent manipulation, metric: man_return, from: train,
+     paper: {source: wbm_thesis, table: VIII, method: HRL manipulation (multi-agent), task: whole-body, metric: average_return}}
+  - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent navigation, metric: nav_return, from: train,
+     paper: {source: wbm_thesis, table: VIII, method: HRL navigation (multi-agent), task: whole-body, metric: average_return}}
   - {task: kelo/whole_body, algo: hrl_pretrained, label: HRL-pretrained, metric: ee_trajectory_length,
      paper: {source: wbm_thesis, table: IX, method: HRL-pretrained, task: whole-body, metric: trajectory_length_m}}
   - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent, metric: ee_trajectory_length,
@@ -35,7 +54,7 @@ table:
      paper: {source: wbm_thesis, table: IX, method: HRL-pretrained, task: whole-body, metric: avg_error_m}}
   - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent, metric: final_error,
      paper: {source: wbm_thesis, table: IX, method: HRL-multiagent, task: whole-body, metric: avg_error_m}}
-  - {task: kelo/whole_body, algo: ppo, label: flat PPO, metric: final_error}
-  - {task: kelo/whole_body, algo: hrl_pretrained, label: HRL-pretrained, metric: reached}
-  - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent, metric: reached}
-  - {task: kelo/whole_body, algo: ppo, label: flat PPO, metric: reached}
+  - {task: kelo/whole_body, algo: ppo, label: flat PPO, metric: final_error, in_table: IX}
+  - {task: kelo/whole_body, algo: hrl_pretrained, label: HRL-pretrained, metric: reached, in_table: IX}
+  - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent, metric: reached, in_table: IX}
+  - {task: kelo/whole_body, algo: ppo, label: flat PPO, metric: reached, in_table: IX}

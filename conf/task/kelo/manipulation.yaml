@@ -28,5 +28,5 @@ final_metric: reached
 # Env steps: the thesis used 126M (Table VI); `cpu` is what fits a CPU session.
 budgets:
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 2, train_log_every: 100}
-  cpu: {total_steps: 600000, eval_every: 150000, eval_episodes: 20, train_log_every: 20000}
+  cpu: {total_steps: 1500000, eval_every: 250000, eval_episodes: 20, train_log_every: 20000}
   paper: {total_steps: 126000000, eval_every: 1000000, eval_episodes: 20, train_log_every: 100000}

@@ -22,5 +22,5 @@ metric_goals: {return_mean: max, success_rate: max, reached: max, final_error: m
 final_metric: final_error
 budgets:
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 1, train_log_every: 100}
-  cpu: {total_steps: 200000, eval_every: 50000, eval_episodes: 5, train_log_every: 20000}
+  cpu: {total_steps: 200000, eval_every: 50000, eval_episodes: 5, train_log_every: 4000}
   paper: {total_steps: 95000000, eval_every: 1000000, eval_episodes: 20, train_log_every: 100000}

@@ -1,0 +1,82 @@
+"""PPO's input standardisation and reward clipping (algos/ppo.py)."""
+import torch
+from tensordict import TensorDict
+from torchrl.data import Categorical, Composite, Unbounded
+
+import algos
+from algos.ppo import RunningNorm
+from tests.conftest import compose_cfg
+
+
+def _ppo(*overrides):
+    cfg = compose_cfg("task=kelo/manipulation", "algo=ppo", "algo.frames_per_batch=64",
+                      "algo.minibatch_size=32", "algo.epochs=1", *overrides)
+    spec = Composite(observation=Unbounded(shape=(3,)))
+    return algos.build(cfg.algo, spec, Categorical(4, shape=(), dtype=torch.int64))
+
+
+def _batch(n=64, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    obs = torch.randn(n + 1, 3, generator=g) * torch.tensor([1.0, 10.0, 0.01]) + torch.tensor([5.0, -3.0, 0.5])
+    reward = torch.randn(n, 1, generator=g) * 50.0
+    done = torch.zeros(n, 1, dtype=torch.bool)
+    done[-1] = True
+    return TensorDict({"observation": obs[:-1], "next": TensorDict(
+        {"observation": obs[1:], "reward": reward, "done": done, "terminated": done.clone()}, [n])}, [n])
+
+
+def test_running_statistics_equal_the_moments_of_all_batches_seen():
+    norm, seen = RunningNorm(3), []
+    for seed in range(3):
+        batch = _batch(50 + 10 * seed, seed)["observation"]
+        norm.update(batch)
+        seen.append(batch)
+    seen = torch.cat(seen)
+    torch.testing.assert_close(norm.mean, seen.mean(0))
+    torch.testing.assert_close(norm.var, seen.var(0, unbiased=False), rtol=1e-4, atol=1e-7)
+    standardised = norm(seen)
+    torch.testing.assert_close(standardised.mean(0)[:2], torch.zeros(2), atol=1e-4, rtol=0)
+    torch.testing.assert_close(standardised.std(0, unbiased=False)[:2], torch.ones(2), atol=1e-2, rtol=0)
+
+
+def test_the_policy_acts_on_standardised_observations_and_keeps_the_raw_ones():
+    ppo = _ppo("algo.obs_norm=true")
+    batch = _batch()
+    td = TensorDict({"observation": batch["observation"][0]}, [])
+    ppo.act(td.clone(), explore=False)                     # before any update: identity
+    for _ in range(2):
+        step = ppo.act(batch.exclude("next").clone(), explore=True)
+        batch["action"], batch["action_log_prob"] = step["action"], step["action_log_prob"]
+        raw = batch["observation"].clone()
+        ppo.update(batch)
+        torch.testing.assert_close(batch["observation"], raw)    # the collected batch is untouched
+    torch.testing.assert_close(ppo.obs_norm.mean, batch["observation"].mean(0))
+    acted = ppo.act(td.clone(), explore=False)
+    assert acted["observation"].equal(td["observation"])
+    logits = ppo.actor.module[0](TensorDict({"observation": ppo.obs_norm(td["observation"])}, []))["logits"]
+    torch.testing.assert_close(acted["logits"], logits)
+    # A saved policy carries its statistics.
+    restored = _ppo("algo.obs_norm=true")
+    restored.load_state_dict(ppo.state_dict())
+    torch.testing.assert_close(restored.obs_norm.var, ppo.obs_norm.var)
+    torch.testing.assert_close(restored.act(td.clone(), explore=False)["logits"], acted["logits"])
+
+
+def test_rewards_are_clipped_for_learning_only(monkeypatch):
+    ppo = _ppo("algo.reward_clip=1.0")
+    batch = _batch()
+    batch["action"] = torch.zeros(64, dtype=torch.int64)
+    batch["action_log_prob"] = torch.full((64,), -1.386)
+    seen = {}
+    advantage = ppo.advantage
+
+    def spy(td):
+        seen["reward"] = td["next", "reward"].clone()
+        return advantage(td)
+
+    monkeypatch.setattr(ppo, "advantage", spy)
+    original = batch["next", "reward"].clone()
+    ppo.update(batch)
+    torch.testing.assert_close(seen["reward"], original.clamp(-1.0, 1.0))
+    assert seen["reward"].abs().max() == 1.0 and original.abs().max() > 1.0
+    torch.testing.assert_close(batch["next", "reward"], original)
