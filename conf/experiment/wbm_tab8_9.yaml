@@ -29,7 +29,7 @@ sweeps:
   - {algo: hrl_pretrained,
      algo.nav_run: "results/runs/wbm_tab4_5/kelo/navigation/ppo/seed_${seed}",
      algo.man_run: "results/runs/wbm_tab6_7/kelo/manipulation/ppo/seed_${seed}"}
-  - {algo: "hrl_joint,ppo"}
+  - {algo: "hrl_joint,ppo", seed: 0}   # from scratch, hierarchical and flat: one seed each (2 cores)
 
 # Table VIII is each level's average training return (train.csv's high_return, nav_return,
 # man_return: the mean over the last 10% of training); Table IX the final evaluation from 2.5 m.

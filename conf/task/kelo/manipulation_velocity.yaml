@@ -4,6 +4,6 @@ defaults:
   - _self_
 name: manipulation_velocity
 arm_control: velocity
-# Two thirds of the position-control run's steps at budget=cpu: what fitted the session it was run in.
+# A third of the position-control run's steps at budget=cpu: what fitted the session it was run in.
 budgets:
-  cpu: {total_steps: 1000000, eval_every: 250000, eval_episodes: 20, train_log_every: 20000}
+  cpu: {total_steps: 500000, eval_every: 250000, eval_episodes: 20, train_log_every: 20000}
