@@ -19,11 +19,11 @@ hydra:
       seed: 0,1
 
 # One Hydra sweep is a cartesian product; these are the thesis's seven settings. On 2 cores the
-# passive PPO settings get 5 seeds, the active-wheel ones (which failed in the thesis) 2, and SAC
+# passive PPO settings get 5 seeds, the active-wheel ones (which failed in the thesis) 1, and SAC
 # one seed at 40% of PPO's steps: it updates every step and is ~30x slower per step here.
 sweeps:
   - {task: kelo/navigation, algo: "ppo,ppo_linear", seed: "0,1,2,3,4"}
-  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: "0,1"}
+  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: 0}
   - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000, seed: 0}
 
 # Our return is the final deterministic evaluation on Table V's four goals (5, 5, 5.94 and 5.94 m

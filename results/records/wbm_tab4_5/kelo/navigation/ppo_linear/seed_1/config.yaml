@@ -124,6 +124,8 @@ algo:
   epochs: 10
   minibatch_size: 500
   max_grad_norm: 0.5
+  obs_norm: false
+  reward_clip: null
 budget:
   name: cpu
   total_steps: 100000
@@ -140,12 +142,20 @@ progress: false
 sweeps:
 - task: kelo/navigation
   algo: ppo,ppo_linear
+  seed: 0,1,2,3,4
 - task: kelo/navigation_active4,kelo/navigation_active8
   algo: ppo,ppo_linear
+  seed: 0,1
 - task: kelo/navigation
   algo: sac
   budget.total_steps: 40000
   budget.eval_every: 10000
+  seed: 0
+table_files:
+  wbm_tab4:
+  - IV
+  wbm_tab5:
+  - V
 table:
 - task: kelo/navigation
   algo: ppo
