@@ -97,7 +97,7 @@ task:
       total_steps: 200000
       eval_every: 50000
       eval_episodes: 5
-      train_log_every: 20000
+      train_log_every: 4000
     paper:
       total_steps: 95000000
       eval_every: 1000000
@@ -122,12 +122,14 @@ algo:
     gamma: 0.99
     gae_lambda: 0.95
     clip_epsilon: 0.2
-    entropy_coeff: 0.0
+    entropy_coeff: 0.01
     value_coeff: 0.5
     frames_per_batch: 2048
     epochs: 10
     minibatch_size: 500
     max_grad_norm: 0.5
+    obs_norm: true
+    reward_clip: 1.0
   low:
     name: ppo
     hidden:
@@ -139,12 +141,14 @@ algo:
     gamma: 0.99
     gae_lambda: 0.95
     clip_epsilon: 0.2
-    entropy_coeff: 0.0
+    entropy_coeff: 0.01
     value_coeff: 0.5
     frames_per_batch: 2048
     epochs: 10
     minibatch_size: 500
     max_grad_norm: 0.5
+    obs_norm: true
+    reward_clip: 1.0
   name: hrl_joint
   n_low: 20
   reward_weights:
@@ -153,12 +157,15 @@ algo:
   frames_per_batch: 4000
   nav_run: null
   man_run: null
+  reward_clip: 1.0
+  obs_norm: true
+  entropy_coeff: 0.01
 budget:
   name: cpu
   total_steps: 200000
   eval_every: 50000
   eval_episodes: 5
-  train_log_every: 20000
+  train_log_every: 4000
 logger:
   name: csv
 name: wbm_tab8_9
@@ -171,9 +178,59 @@ sweeps:
   algo.nav_run: results/runs/wbm_tab4_5/kelo/navigation/ppo/seed_0
   algo.man_run: results/runs/wbm_tab6_7/kelo/manipulation/ppo/seed_0
 - algo: hrl_joint,ppo
+  seed: 0
+table_files:
+  wbm_tab8:
+  - VIII
+  wbm_tab9:
+  - IX
 table:
 - task: kelo/whole_body
   algo: hrl_pretrained
+  label: HRL-pretrained high level
+  metric: high_return
+  from: train
+  paper:
+    source: wbm_thesis
+    table: VIII
+    method: HRL high-level (pre-trained low-level)
+    task: whole-body
+    metric: average_return
+- task: kelo/whole_body
+  algo: hrl_joint
+  label: HRL-multiagent high level
+  metric: high_return
+  from: train
+  paper:
+    source: wbm_thesis
+    table: VIII
+    method: HRL high-level (multi-agent)
+    task: whole-body
+    metric: average_return
+- task: kelo/whole_body
+  algo: hrl_joint
+  label: HRL-multiagent manipulation
+  metric: man_return
+  from: train
+  paper:
+    source: wbm_thesis
+    table: VIII
+    method: HRL manipulation (multi-agent)
+    task: whole-body
+    metric: average_return
+- task: kelo/whole_body
+  algo: hrl_joint
+  label: HRL-multiagent navigation
+  metric: nav_return
+  from: train
+  paper:
+    source: wbm_thesis
+    table: VIII
+    method: HRL navigation (multi-agent)
+    task: whole-body
+    metric: average_return
+- task: kelo/whole_body
+  algo: hrl_pretrained
   label: HRL-pretrained
   metric: ee_trajectory_length
   paper:
@@ -216,15 +273,19 @@ table:
   algo: ppo
   label: flat PPO
   metric: final_error
+  in_table: IX
 - task: kelo/whole_body
   algo: hrl_pretrained
   label: HRL-pretrained
   metric: reached
+  in_table: IX
 - task: kelo/whole_body
   algo: hrl_joint
   label: HRL-multiagent
   metric: reached
+  in_table: IX
 - task: kelo/whole_body
   algo: ppo
   label: flat PPO
   metric: reached
+  in_table: IX
