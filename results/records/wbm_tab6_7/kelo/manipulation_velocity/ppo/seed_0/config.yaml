@@ -89,8 +89,8 @@ task:
       eval_episodes: 2
       train_log_every: 100
     cpu:
-      total_steps: 300000
-      eval_every: 150000
+      total_steps: 500000
+      eval_every: 250000
       eval_episodes: 20
       train_log_every: 20000
     paper:
@@ -109,16 +109,18 @@ algo:
   gamma: 0.99
   gae_lambda: 0.95
   clip_epsilon: 0.2
-  entropy_coeff: 0.0
+  entropy_coeff: 0.01
   value_coeff: 0.5
   frames_per_batch: 4000
   epochs: 10
   minibatch_size: 500
   max_grad_norm: 0.5
+  obs_norm: true
+  reward_clip: 1.0
 budget:
   name: cpu
-  total_steps: 300000
-  eval_every: 150000
+  total_steps: 500000
+  eval_every: 250000
   eval_episodes: 20
   train_log_every: 20000
 logger:
@@ -128,6 +130,16 @@ seed: 0
 threads: 1
 num_envs: 1
 progress: false
+sweeps:
+- task: kelo/manipulation
+  seed: 0,1,2
+- task: kelo/manipulation_velocity
+  seed: 0
+table_files:
+  wbm_tab6:
+  - VI
+  wbm_tab7:
+  - VII
 table:
 - task: kelo/manipulation
   algo: ppo
