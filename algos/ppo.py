@@ -3,15 +3,15 @@
 GAE advantages, a clipped policy ratio, an entropy bonus and a value loss, over `epochs` passes of
 minibatches of each collected batch. `obs_norm: true` standardises observations by running
 statistics of every batch learned from, as most PPO implementations do for MuJoCo; `reward_clip: c`
-learns from rewards clipped to [-c, c] (Mnih et al. 2015), so that rare large terminal rewards
-do not drown a small dense one in the critic's error (the run still reports the task's rewards). Continuous actions use a Gaussian head, tanh-squashed into
-the action bounds (`policy_output: tanh`) or unsquashed and clipped by the env (`linear`; the
+learns from rewards clipped to [-c, c] (Mnih et al. 2015), so that rare large terminal rewards do
+not drown a small dense one in the critic's error (the run still reports the task's rewards).
+Continuous actions use a Gaussian head, tanh-squashed into the action bounds (`policy_output: tanh`) or unsquashed and clipped by the env (`linear`; the
 whole-body thesis compares both); discrete actions use a categorical head.
 """
 from __future__ import annotations
 
 import torch
-from tensordict import TensorDictBase
+from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import InteractionType, NormalParamExtractor, TensorDictModule
 from tensordict.nn import set_interaction_type
 from torchrl.data import Bounded, Categorical
@@ -110,29 +110,22 @@ class PPO(Algorithm):
         self.reward_clip = cfg.get("reward_clip", None)
         self.updates = 0
 
-    def _normalised(self, td: TensorDictBase, *keys) -> TensorDictBase:
-        """`td` with its observations standardised (a shallow copy: the collected batch keeps
-        the raw ones)."""
-        if self.obs_norm is None:
-            return td
-        td = td.clone(False)
-        for key in keys:
-            td.set(key, self.obs_norm(td.get(key)))
-        return td
-
     def act(self, td, explore: bool):
         mode = InteractionType.RANDOM if explore else InteractionType.DETERMINISTIC
         with torch.no_grad(), set_interaction_type(mode):
             if self.obs_norm is None:
                 return self.actor(td)
-            out = self.actor(self._normalised(td, "observation"))
+            # Only the observation goes in standardised; the env's tensordict keeps the raw one.
+            out = self.actor(TensorDict({"observation": self.obs_norm(td["observation"])}, td.batch_size))
         return td.update(out.exclude("observation"))
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         raw = batch["observation"]
-        batch = self._normalised(batch, "observation", ("next", "observation"))
+        batch = batch.clone(False)   # what the learner sees; the collected batch stays as it was
+        if self.obs_norm is not None:
+            for key in ("observation", ("next", "observation")):
+                batch[key] = self.obs_norm(batch[key])
         if self.reward_clip is not None:
-            batch = batch.clone(False)
             batch["next", "reward"] = batch["next", "reward"].clamp(-self.reward_clip, self.reward_clip)
         with torch.no_grad():
             self.advantage(batch)                   # time-ordered batch: GAE over its episodes
