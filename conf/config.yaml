@@ -31,3 +31,21 @@ hydra:
       override_dirname:
         exclude_keys: [task, algo, seed, experiment, name, progress, threads, logger, algo.nav_run, algo.man_run,
                        hydra.run.dir, hydra.sweep.dir, hydra/launcher, hydra.launcher.n_jobs]
+
+# Plan-Seq-Learn (tasks/psl/; used by a manipulation task with task.method=psl and by algo=saycan).
+plan:
+  source: cached     # cached: the PSL appendix's plans (§G) | llm: ask plan.llm, cache the answer on disk
+  corrupt: null      # null | swap | wrong_object | wrong_operator: a wrong plan on purpose (Fig. C.4)
+  llm:
+    url: https://api.openai.com/v1   # any OpenAI-compatible chat-completions endpoint
+    model: gpt-4                     # PSL used GPT-4 at temperature 0 (§D.1)
+    api_key_env: OPENAI_API_KEY      # the key is read from this environment variable, never stored
+    timeout_s: 60
+    cache_dir: results/plans         # one JSON file per (model, prompt): reruns are offline and identical
+seq:
+  mode: teleport     # teleport: set the joints to the planned goal (the official fast mode) | plan: follow the path through the controller
+  planner: bitstar   # OMPL planner: bitstar (AIT*'s predecessor; the ompl 2.0.1 wheel has no AIT*) | rrtconnect
+  max_checks: 20000  # collision checks one planning query may spend (a count, not seconds: deterministic)
+  camera_size: 128   # px of the two calibrated views the Sequencing module reads
+psl:
+  stage_horizon: 25  # learner steps per stage (§D.3.2)
