@@ -17,7 +17,8 @@ from torchrl.data import Categorical
 
 ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn": "algos.dqn",
          "sac": "algos.sac", "ppo": "algos.ppo", "ppo_linear": "algos.ppo", "drqv2": "algos.drqv2",
-         "hrl_joint": "algos.hierarchical", "hrl_pretrained": "algos.hierarchical"}
+         "hrl_joint": "algos.hierarchical", "hrl_pretrained": "algos.hierarchical",
+         "saycan": "algos.saycan"}
 
 
 class AlgoConfigError(ValueError):

@@ -194,7 +194,7 @@ def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
     eval_env = tasks.make(task_cfg, seed=int(cfg.seed) + EVAL_SEED_OFFSET, evaluation=True)
     algo = algos.build(cfg.algo, eval_env.observation_spec, eval_env.action_spec, workdir=record.dir)
     logger = MetricLogger(cfg.logger, record.dir, identity)
-    metric_keys = list(task_cfg.metrics)
+    metric_keys = list(task_cfg.metrics) + (list(task_cfg.psl.metrics) if task_cfg.get("method") == "psl" else [])
     action_repeat = int(task_cfg.get("action_repeat", 1))
     run_eval = partial(evaluate, eval_env, algo, int(budget.eval_episodes),
                        int(task_cfg.get("eval_max_episode_steps", task_cfg.max_episode_steps)), metric_keys,

@@ -35,6 +35,7 @@ hydra:
 # Plan-Seq-Learn (tasks/psl/; used by a manipulation task with task.method=psl and by algo=saycan).
 plan:
   source: cached     # cached: the PSL appendix's plans (§G) | llm: ask plan.llm, cache the answer on disk
+  prompt: stages     # stages: §G's prompt, (object, stage termination) pairs (PSL) | skills: §E.4's skill library (SayCan)
   corrupt: null      # null | swap | wrong_object | wrong_operator: a wrong plan on purpose (Fig. C.4)
   llm:
     url: https://api.openai.com/v1   # any OpenAI-compatible chat-completions endpoint
@@ -47,5 +48,21 @@ seq:
   planner: bitstar   # OMPL planner: bitstar (AIT*'s predecessor; the ompl 2.0.1 wheel has no AIT*) | rrtconnect
   max_checks: 20000  # collision checks one planning query may spend (a count, not seconds: deterministic)
   camera_size: 128   # px of the two calibrated views the Sequencing module reads
+  margin: 0.01       # m of clearance the robot keeps from the scene's points
+  approach_height: 0.08   # m above a grasp target's estimated centre
+  place_height: 0.08      # m the held object hangs above a place target's estimated centre
+  standoff: 0.08          # m from a push/open/turn part, on the robot's side
+  waypoint_step: 0.1      # rad between two waypoints the controller tracks (seq.mode=plan)
+  steps_per_waypoint: 10
+  waypoint_tolerance: 0.01   # m
 psl:
   stage_horizon: 25  # learner steps per stage (§D.3.2)
+  # Stage termination from the estimated poses (§D.3.1); thresholds as the suites' own checks use them.
+  lift: 0.02           # grasp: the object rose this much (m) since the stage began ...
+  cage_radius: 0.04    # ... its centre is this close (m) to the gripper's, and the gripper is closed
+  place_radius: 0.05   # place: the held object within this (m, xy) of the target's centre ...
+  place_height: 0.08   # ... and this (m, z)
+  push_distance: 0.05  # push: moved this far (m, xy)
+  slide_distance: 0.1  # open/close a slide: moved this far (m) along it
+  turn_angle: 0.3      # open/close/turn a hinge: turned this far (rad)
+  metrics: [stages_reached, stages_completed, seq_failed, seq_steps, learner_steps, seq_contacts]

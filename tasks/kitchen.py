@@ -34,6 +34,7 @@ from gymnasium_robotics.envs.franka_kitchen.kitchen_env import (
 )
 
 from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
+from tasks.psl import plans
 
 gymnasium.register_envs(gymnasium_robotics)
 
@@ -50,21 +51,11 @@ ELEMENTS = {
     "turn top right burner": (np.array([13, 14]), OBS_ELEMENT_GOALS["bottom burner"]),
     "close microwave": (OBS_ELEMENT_INDICES["microwave"], np.array([0.0])),
 }
-MS5 = ("open microwave", "push kettle", "turn light switch", "turn top left burner", "open slide cabinet")
-MS7 = MS5 + ("turn bottom right burner", "open hinge cabinet")
-TASKS = {
-    "microwave": ("open microwave",),
-    "slide_cabinet": ("open slide cabinet",),
-    "light_switch": ("turn light switch",),
-    "top_left_burner": ("turn top left burner",),
-    "kettle": ("push kettle",),
-    "ms3": ("push kettle", "turn light switch", "turn top left burner"),
-    # The appendix names K-MS-4 without defining it: the first four stages of K-MS-5.
-    "ms4": MS5[:4],
-    "ms5": MS5,
-    "ms7": MS7,
-    "ms10": MS7 + ("turn top right burner", "turn bottom left burner", "close microwave"),
-}
+# Task -> its stages (ELEMENTS keys) in plan order, from conf/psl/plans/kitchen.yaml: §G's plans
+# for the single tasks, the multi-stage ones composed there (the appendix names K-MS-4 without
+# defining it: the first four stages of K-MS-5).
+TASKS = {name: tuple(f"{operator} {target}" for operator, target in plans.stages("kitchen", name))
+         for name in plans.load("kitchen")["tasks"]}
 # A stage that undoes another counts only once that one is done (the microwave starts closed).
 REQUIRES = {"close microwave": "open microwave"}
 CAMERAS = ("wrist", "overview", "overview_right", "left_cap", "right_cap")
@@ -109,6 +100,7 @@ class KitchenScene(Scene):
         self.pos_step, self.rot_step = float(cfg["pos_step"]), float(cfg["rot_step"])
         self.frame_skip, self.damping = int(cfg["frame_skip"]), float(cfg["ik_damping"])
         self.ee_site = self.model.site("end_effector").id
+        self.arm_joints = tuple(self.model.joint(j).name for j in range(7))
         self.ctrl_low, self.ctrl_high = self.model.actuator_ctrlrange.T
         self.completed: set[str] = set()
         sites = ("microhandle_site", "slide_site", "light_site", "knob1_site", "knob2_site", "knob3_site",
@@ -190,6 +182,14 @@ class KitchenScene(Scene):
     def objects(self) -> dict[str, np.ndarray]:
         return {**free_body_poses(self.model, self.data),
                 **{name: pose(self.data.site_xpos[site]) for name, site in self.handle_sites.items()}}
+
+    def arm_action(self, position_error, rotation_error, gripper) -> np.ndarray:
+        return np.concatenate([np.clip(position_error / self.pos_step, -1, 1),
+                               np.clip(rotation_error / self.rot_step, -1, 1), [gripper]])
+
+    def after_teleport(self) -> None:
+        self.data.ctrl[ARM] = self.data.qpos[ARM]   # the position servos hold the new pose
+        self.target_pos, self.target_quat = self._ee_pose()
 
     def extra_state(self) -> dict:
         return {"completed": sorted(self.completed), "ctrl": self.data.ctrl.copy(),

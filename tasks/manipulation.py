@@ -30,7 +30,8 @@ from torchrl.envs import CatFrames, EnvBase, TransformedEnv
 
 from tasks import TaskConfigError, plain, render
 
-OBS_MODES = ("state", "wrist", "fixed", "wrist+fixed")
+OBS_MODES = ("state", "wrist", "fixed", "wrist+fixed", "local_state")   # local_state: PSL only
+METHODS = ("e2e", "psl")
 
 
 class Scene:
@@ -79,6 +80,46 @@ class Scene:
     def set_extra_state(self, state: dict) -> None:
         pass
 
+    # The robot, for PSL's Sequencing module (tasks/psl): the arm joints the motion planner moves,
+    # the end-effector site its IK targets, and how the suite's own controller is commanded.
+    arm_joints: tuple[str, ...] = ()
+    ee_site: str = ""
+
+    def arm_action(self, position_error: np.ndarray, rotation_error: np.ndarray, gripper: float) -> np.ndarray:
+        """The action that moves the end effector by `position_error` (m, world) and
+        `rotation_error` (axis-angle, rad, world) as far as one step allows, gripper -1 open / +1 closed."""
+        raise NotImplementedError
+
+    def teleport(self, q: np.ndarray, carried: tuple[str, ...] = ()) -> None:
+        """Set the arm to joints `q` (PSL's fast Sequencing mode); the free bodies in `carried`
+        (a grasped object) keep their pose relative to the hand."""
+        model, data = self.model, self.data
+        site = model.site(self.ee_site).id
+        hand = _frame(data.site_xpos[site], data.site_xmat[site])
+        held = {}
+        for name in carried:
+            body = model.body(name).id
+            if model.body_jntnum[body] and model.jnt_type[model.body_jntadr[body]] == mujoco.mjtJoint.mjJNT_FREE:
+                held[body] = np.linalg.inv(hand) @ _frame(data.xpos[body], data.xmat[body])
+        for name, value in zip(self.arm_joints, q):
+            joint = model.joint(name)
+            data.qpos[joint.qposadr[0]] = value
+            data.qvel[joint.dofadr[0]] = 0.0
+        mujoco.mj_kinematics(model, data)
+        hand = _frame(data.site_xpos[site], data.site_xmat[site])
+        for body, relative in held.items():
+            pose = hand @ relative
+            address, dof = model.jnt_qposadr[model.body_jntadr[body]], model.jnt_dofadr[model.body_jntadr[body]]
+            quaternion = np.empty(4)
+            mujoco.mju_mat2Quat(quaternion, pose[:3, :3].reshape(-1))
+            data.qpos[address:address + 7] = np.concatenate([pose[:3, 3], quaternion])
+            data.qvel[dof:dof + 6] = 0.0
+        mujoco.mj_forward(model, data)
+        self.after_teleport()
+
+    def after_teleport(self) -> None:
+        """Bring the suite's controller to the new arm pose (its targets, mocap, ...)."""
+
     def get_state(self) -> dict:
         kind = mujoco.mjtState.mjSTATE_INTEGRATION
         physics = np.empty(mujoco.mj_stateSize(self.model, kind))
@@ -89,6 +130,16 @@ class Scene:
         mujoco.mj_setState(self.model, self.data, state["physics"], mujoco.mjtState.mjSTATE_INTEGRATION)
         mujoco.mj_forward(self.model, self.data)
         self.set_extra_state(copy.deepcopy(state["extra"]))
+
+
+def _frame(position, rotation) -> np.ndarray:
+    frame = np.eye(4)
+    frame[:3, :3], frame[:3, 3] = np.asarray(rotation).reshape(3, 3), position
+    return frame
+
+
+def clip_unit(values) -> np.ndarray:
+    return np.clip(values, -1.0, 1.0)
 
 
 def free_body_poses(model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
@@ -125,6 +176,15 @@ def check_task(cfg, family: str, suite: str, names, cameras) -> None:
     if cfg["wrist_camera"] in cfg["fixed_cameras"]:
         raise TaskConfigError(f"task {name}: {cfg['wrist_camera']!r} is the wrist camera, which moves and "
                               f"gives no depth/segmentation; valid fixed cameras: {', '.join(cameras[1:])}")
+    method = cfg.get("method", "e2e")
+    if method not in METHODS:
+        raise TaskConfigError(f"unknown task.method {method!r}; valid: {', '.join(METHODS)}")
+    if cfg["obs"] == "local_state" and method != "psl":
+        raise TaskConfigError(f"task {name}: task.obs=local_state is PSL's local observation; valid with "
+                              f"task.method=e2e: state, wrist, fixed, wrist+fixed")
+    if method == "psl":
+        from tasks.psl.env import check as check_psl
+        check_psl(cfg)
     if (cfg.get("depth") or cfg.get("segmentation")) and cfg["obs"] == "state":
         raise TaskConfigError(f"task {name}: depth and segmentation come with pixels; valid with them: "
                               f"task.obs=wrist|fixed|wrist+fixed")
@@ -272,7 +332,10 @@ class StackedEnv(TransformedEnv):
 def make_env(build_scene, cfg, seed: int, evaluation: bool = False):
     """The env of a suite's task: `build_scene(cfg)` gives its Scene."""
     cfg = plain(cfg)
-    env = ManipulationEnv(build_scene(cfg), cfg, seed=seed, evaluation=evaluation)
+    kind = ManipulationEnv
+    if cfg.get("method") == "psl":
+        from tasks.psl.env import PSLEnv as kind
+    env = kind(build_scene(cfg), cfg, seed=seed, evaluation=evaluation)
     if not env.pixel_cameras:
         return env
     return StackedEnv(env, CatFrames(N=int(cfg["frame_stack"]), dim=-3, in_keys=["pixels"]))

@@ -3,7 +3,8 @@ assembly-v3): MT1, single task with a goal re-sampled from its 50 training goals
 Sawyer with end-effector position control (3-d + gripper, orientation fixed), the default dense
 rewards, 500 steps (Meta-World's max_path_length), as PSL used them (appendix §F.1).
 
-Plans for the four PSL tasks are the appendix's (§G.2); any other task is one stage, its success.
+Plans for the four PSL tasks are the appendix's (§G.2), read from conf/psl/plans/metaworld.yaml
+(tasks.psl.plans); any other task is one stage, its success.
 """
 from __future__ import annotations
 
@@ -12,18 +13,14 @@ import numbers
 
 import gymnasium
 import metaworld  # noqa: F401  (registers Meta-World/MT1)
+import mujoco
 import numpy as np
 from metaworld.env_dict import ALL_V3_ENVIRONMENTS
 
 from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
+from tasks.psl import plans
 
 TASKS = sorted(name.removesuffix("-v3").replace("-", "_") for name in ALL_V3_ENVIRONMENTS)
-PLANS = {   # (operator, object); a grasp stage is Meta-World's own `grasp_success`
-    "assembly": (("grasp", "wrench"), ("place", "peg")),
-    "disassemble": (("grasp", "wrench"),),
-    "hammer": (("grasp", "hammer"), ("push", "nail")),
-    "bin_picking": (("grasp", "cube"), ("place", "blue bin")),
-}
 CAMERAS = ("gripperPOV", "corner", "corner2", "corner3", "corner4", "topview", "behindGripper")
 
 
@@ -40,9 +37,11 @@ class MetaWorldScene(Scene):
         self.model, self.data = self.sawyer.model, self.sawyer.data
         self.action_low = self.env.action_space.low.astype(np.float64)
         self.action_high = self.env.action_space.high.astype(np.float64)
-        self.plan = PLANS.get(cfg["name"], (("solve", cfg["name"]),))
+        # (operator, object); a grasp stage is Meta-World's own `grasp_success`
+        self.plan = plans.stages("metaworld", cfg["name"]) or (("solve", cfg["name"]),)
         self.stage_names = tuple(f"{operator} {target}" for operator, target in self.plan)
         self.wrist_camera, self.cameras = "gripperPOV", CAMERAS
+        self.arm_joints, self.ee_site = tuple(f"right_j{i}" for i in range(7)), "endEffector"
         self._obs, self._info = None, {}
 
     def reset(self, seed: int) -> None:
@@ -71,6 +70,16 @@ class MetaWorldScene(Scene):
 
     def objects(self) -> dict[str, np.ndarray]:
         return {**free_body_poses(self.model, self.data), "goal": pose(self.sawyer._target_pos)}
+
+    def arm_action(self, position_error, rotation_error, gripper) -> np.ndarray:
+        # The hand's orientation is fixed by its mocap weld: only position and grip are commanded.
+        return np.append(np.clip(position_error / self.sawyer.action_scale, -1, 1), gripper)
+
+    def after_teleport(self) -> None:
+        # The mocap body drags the hand: put it where the hand now is, or the weld pulls it back.
+        self.data.mocap_pos[0] = self.data.body("hand").xpos
+        mujoco.mj_forward(self.model, self.data)
+        self._obs = self.sawyer._get_obs()
 
     def extra_state(self) -> dict:
         # Meta-World keeps its episode (goal, initial object poses, step count, last obs) in plain attributes.

@@ -29,6 +29,7 @@ from robosuite.utils.placement_samplers import UniformRandomSampler
 # isort: on
 
 from tasks.manipulation import OBS_MODES, check_task, make_env  # noqa: F401
+from tasks.psl import plans
 
 TABLE_TOP = 0.8   # m: robosuite's table_offset height
 # Collision bits: obstacles collide with everything (1) and with the held leg (2); the leg, fixed
@@ -268,9 +269,8 @@ class ObstructedAssembly(ObstructedEnv):
         return bool(np.linalg.norm(offset[:2]) < 0.01 and offset[2] < 0.0)
 
 
-TASKS = {"lift": ("ObstructedLift", (("grasp", "can"),)),
-         "push": ("ObstructedPush", (("push", "block"),)),
-         "assembly": ("ObstructedAssembly", (("place", "empty hole"),))}
+# Environment class per task; plans (PSL appendix §G.4) are data: conf/psl/plans/obstructed.yaml.
+TASKS = {"lift": "ObstructedLift", "push": "ObstructedPush", "assembly": "ObstructedAssembly"}
 
 
 class ObstructedScene(RobosuiteScene):
@@ -301,8 +301,7 @@ def check(cfg) -> None:
 
 
 def make_args(name: str) -> tuple:
-    env, plan = TASKS[name]
-    return env, plan, {}
+    return TASKS[name], plans.stages("obstructed", name), {}
 
 
 def make(cfg, seed: int, evaluation: bool = False):

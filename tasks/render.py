@@ -112,6 +112,37 @@ class Cameras:
         ids = np.where(geom[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, geom[..., 0], -1)
         return self.geom_body[ids][None].astype(np.int64)
 
+    def depth_and_segmentation(self, name) -> tuple[np.ndarray, np.ndarray]:
+        """`depth(name)` and `segmentation(name)` from one pass: MuJoCo's depth pass already draws
+        flat segment colours, so one render and one read give both."""
+        renderer = self._depth
+        renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
+        scene, context = renderer.scene, renderer._mjr_context
+        scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True
+        renderer._gl_context.make_current()
+        rect = mujoco.MjrRect(0, 0, self.size, self.size)
+        colours = np.empty((self.size, self.size, 3), np.uint8)
+        depth = np.empty((self.size, self.size), np.float32)
+        mujoco.mjr_render(rect, scene, context)
+        mujoco.mjr_readPixels(colours, depth, rect, context)
+        # Window depth (reversed z) to metres, as mujoco.Renderer does it.
+        extent = self.model.stat.extent
+        near, far = np.float32(self.model.vis.map.znear * extent), np.float32(self.model.vis.map.zfar * extent)
+        c = np.float32(-0.5) * (-(far + near) / (far - near)) - np.float32(0.5)
+        d = np.float32(-0.5) * (-(np.float32(2) * far * near) / (far - near))
+        metres = (d / (depth.astype(np.float64) + c)).astype(np.float32)
+        # Segment colour = index + 1 of the scene geom; the scene's geoms say which model geom.
+        colours = colours.astype(np.int64)
+        segment = colours[..., 0] | colours[..., 1] << 8 | colours[..., 2] << 16
+        n = scene.ngeom
+        geom_of_segment = np.full(n + 1, -1, np.int64)
+        for index in range(n):
+            geom = scene.geoms[index]
+            if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
+                geom_of_segment[geom.segid + 1] = geom.objid
+        bodies = self.geom_body[geom_of_segment[np.minimum(segment, n)]]
+        return np.flipud(metres)[None].copy(), np.flipud(bodies)[None].astype(np.int64).copy()
+
     def intrinsics(self, name) -> np.ndarray:
         """3x3 pinhole matrix K of the square image (MuJoCo's fovy is vertical)."""
         focal = 0.5 * self.size / np.tan(np.deg2rad(self.model.cam_fovy[self.ids[name]]) / 2)

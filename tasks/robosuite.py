@@ -1,6 +1,7 @@
 """Robosuite tasks as PSL used them (`robosuite/<name>`): Panda, OSC_POSE end-effector control, the
 dense `reward_shaping` rewards, 20 Hz control, horizon 500 (robosuite's benchmark setting,
-Zhu et al. 2020, §6). Plans (stage order) are the PSL appendix's, §G.1.
+Zhu et al. 2020, §6). Plans (stage order) are the PSL appendix's, §G.1, read from
+conf/psl/plans/robosuite.yaml (tasks.psl.plans).
 
 `pick_place_can_bread` and `pick_place_cereal_milk` are the two-object PickPlace subsets PSL
 evaluates; upstream 1.5.2 offers one object or all four, so `PickPlaceSubset` clears the other
@@ -24,7 +25,16 @@ logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
 from robosuite.controllers import load_composite_controller_config
 from robosuite.environments.manipulation.pick_place import PickPlace
 
-from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
+from tasks.manipulation import (  # noqa: F401
+    OBS_MODES,
+    Scene,
+    check_task,
+    clip_unit,
+    free_body_poses,
+    make_env,
+    pose,
+)
+from tasks.psl import plans
 
 
 class PickPlaceSubset(PickPlace):
@@ -63,26 +73,23 @@ class PickPlaceSubset(PickPlace):
 @dataclass(frozen=True)
 class Task:
     env: str                                  # robosuite environment class
-    plan: tuple[tuple[str, str], ...]         # (operator, object), PSL appendix §G
     kwargs: dict = field(default_factory=dict)
+    # The plan, (operator, object) stages of PSL appendix §G, is data: tasks.psl.plans.stages.
 
 
 TASKS = {
-    "lift": Task("Lift", (("grasp", "cube"),)),
-    "door": Task("Door", (("grasp", "door"),)),
-    "pick_place_can": Task("PickPlaceCan", (("grasp", "can"), ("place", "can"))),
-    "pick_place_milk": Task("PickPlaceMilk", (("grasp", "milk"), ("place", "milk"))),
-    "pick_place_cereal": Task("PickPlaceCereal", (("grasp", "cereal"), ("place", "cereal"))),
-    "pick_place_bread": Task("PickPlaceBread", (("grasp", "bread"), ("place", "bread"))),
-    "pick_place_can_bread": Task("PickPlaceSubset", (("grasp", "can"), ("place", "can"), ("grasp", "bread"),
-                                                     ("place", "bread")), {"objects": ("can", "bread")}),
-    "pick_place_cereal_milk": Task("PickPlaceSubset", (("grasp", "cereal"), ("place", "cereal"), ("grasp", "milk"),
-                                                       ("place", "milk")), {"objects": ("cereal", "milk")}),
+    "lift": Task("Lift"),
+    "door": Task("Door"),
+    "pick_place_can": Task("PickPlaceCan"),
+    "pick_place_milk": Task("PickPlaceMilk"),
+    "pick_place_cereal": Task("PickPlaceCereal"),
+    "pick_place_bread": Task("PickPlaceBread"),
+    "pick_place_can_bread": Task("PickPlaceSubset", {"objects": ("can", "bread")}),
+    "pick_place_cereal_milk": Task("PickPlaceSubset", {"objects": ("cereal", "milk")}),
     # The silver nut is robosuite's RoundNut, the gold one its SquareNut.
-    "nut_assembly": Task("NutAssembly", (("grasp", "roundnut"), ("place", "roundnut"), ("grasp", "squarenut"),
-                                         ("place", "squarenut"))),
-    "nut_assembly_round": Task("NutAssemblyRound", (("grasp", "roundnut"), ("place", "roundnut"))),
-    "nut_assembly_square": Task("NutAssemblySquare", (("grasp", "squarenut"), ("place", "squarenut"))),
+    "nut_assembly": Task("NutAssembly"),
+    "nut_assembly_round": Task("NutAssemblyRound"),
+    "nut_assembly_square": Task("NutAssemblySquare"),
 }
 
 
@@ -109,6 +116,11 @@ class RobosuiteScene(Scene):
         self.cameras = (self.wrist_camera, *[name for name in names if name != self.wrist_camera])
         self._obs = None
         self._objects = {obj.name.lower(): obj for obj in self.env.model.mujoco_objects}
+        robot = self.env.robots[0]
+        self.arm_joints, self.ee_site = tuple(robot.robot_joints), robot.gripper["right"].important_sites["grip_site"]
+        controller = robot.part_controllers["right"]
+        # OSC_POSE reads deltas in the robot base's frame, scaled by output_max at |action| = 1.
+        self._osc_scale, self._base_rotation = np.asarray(controller.output_max, dtype=float), controller.origin_ori
 
     def reset(self, seed: int) -> None:
         # robosuite draws placements and joint noise from env.rng, which its samplers hold: reseed in place.
@@ -166,6 +178,18 @@ class RobosuiteScene(Scene):
             poses["door_hinge"] = pose([self.data.qpos[env.hinge_qpos_addr], 0, 0])  # angle, rad
         return poses
 
+    def arm_action(self, position_error, rotation_error, gripper) -> np.ndarray:
+        to_base = self._base_rotation.T
+        delta = np.concatenate([to_base @ position_error, to_base @ rotation_error])
+        return np.append(clip_unit(delta / self._osc_scale), gripper)
+
+    def after_teleport(self) -> None:
+        for robot in self.env.robots:
+            for controller in robot.part_controllers.values():
+                controller.update(force=True)
+                controller.reset_goal()
+        self._obs = self.env._get_observations(force_update=True)
+
     def extra_state(self) -> dict:
         # Reset moves target markers by editing the model (body_pos), so the model's poses are state too.
         grippers = [gripper.current_action.copy() for robot in self.env.robots for gripper in robot.gripper.values()]
@@ -201,7 +225,7 @@ def check(cfg) -> None:
 def make_args(name: str) -> tuple:
     """RobosuiteScene's arguments after the config: environment class, plan, its kwargs."""
     task = TASKS[name]
-    return task.env, task.plan, task.kwargs
+    return task.env, plans.stages("robosuite", name), task.kwargs
 
 
 def make(cfg, seed: int, evaluation: bool = False):

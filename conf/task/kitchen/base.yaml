@@ -13,6 +13,7 @@ rot_step: 0.1                # rad per step at |action| = 1
 ik_damping: 0.05             # damped least squares
 wrist_camera: wrist
 fixed_cameras: [overview, overview_right]   # the first is the policy's fixed view; all are calibrated
+workspace: [[-1.2, -0.3, 1.5], [0.8, 1.2, 3.0]]   # m, world: PSL's point-cloud crop (§D.2)
 budgets:                     # agent steps
   smoke: {total_steps: 100, eval_every: 50, eval_episodes: 1, train_log_every: 50}
   cpu: {total_steps: 20000, eval_every: 2500, eval_episodes: 5, train_log_every: 1000}

@@ -1,6 +1,7 @@
 # What every manipulation suite's task shares (tasks/manipulation.py); a family's base.yaml sets
 # its cameras and horizon. Not a task itself.
-obs: state                   # state | wrist | fixed | wrist+fixed (84x84 RGB, wrist first)
+method: e2e                  # e2e: the learner acts on the whole task | psl: Plan-Seq-Learn (tasks/psl/env.py)
+obs: state                   # state | wrist | fixed | wrist+fixed (84x84 RGB, wrist first) | local_state (psl)
 image_size: 84
 render: fast                 # fast | default (tasks/render.py); train and evaluate under one profile
 depth: false                 # metric depth (m) of every fixed camera, with intrinsics and pose
@@ -13,3 +14,7 @@ metrics: [stages_done]
 metric_goals: {success_rate: max, return_mean: max, stages_done: max}
 final_metric: success_rate
 max_episode_steps: ${task.horizon}   # agent steps the evaluation rollout allows; the env truncates at the horizon
+# Plan-Seq-Learn's settings, from the top-level groups (conf/config.yaml), so that the task env sees them.
+plan: ${plan}
+seq: ${seq}
+psl: ${psl}

@@ -14,6 +14,7 @@ wrist_camera: robot0_eye_in_hand
 fixed_cameras: [agentview, sideview]
 metrics: [stages_done, obstacle_contacts]
 metric_goals: {success_rate: max, return_mean: max, stages_done: max, obstacle_contacts: min}
+workspace: [[-0.45, -0.65, 0.78], [0.45, 0.65, 1.6]]   # m, world: PSL's point-cloud crop (§D.2)
 budgets:                     # agent steps
   smoke: {total_steps: 100, eval_every: 50, eval_episodes: 1, train_log_every: 50}
   cpu: {total_steps: 20000, eval_every: 2500, eval_episodes: 5, train_log_every: 1000}

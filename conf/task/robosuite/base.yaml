@@ -12,6 +12,7 @@ control_freq: 20
 horizon: 500                 # robosuite's benchmark horizon (Zhu et al. 2020, robosuite v1.0 benchmarks)
 wrist_camera: robot0_eye_in_hand
 fixed_cameras: [agentview, sideview]   # the first is the policy's fixed view; all are calibrated
+workspace: [[-0.45, -0.65, 0.78], [0.45, 0.65, 1.6]]   # m, world: PSL's point-cloud crop (§D.2)
 budgets:                     # agent steps
   smoke: {total_steps: 100, eval_every: 50, eval_episodes: 1, train_log_every: 50}
   cpu: {total_steps: 20000, eval_every: 2500, eval_episodes: 5, train_log_every: 1000}

@@ -1,0 +1,56 @@
+# PSL plan data for the four Meta-World tasks PSL evaluates (tasks/metaworld.py), read through
+# tasks/psl/plans.py. Any other Meta-World task has no entry: it stays one stage, ("solve", name).
+# Plain YAML data (not a Hydra group). Sources: PSL appendix §G.2 (descriptions, plans: verbatim,
+# bold markup stripped, trailing periods dropped); §E.4 "Metaworld" (skill library: verbatim, in
+# the paper's order). Schema: see conf/psl/plans/robosuite.yaml's header.
+#
+# Skills map to the (operator, object) stage they execute, object a key of the task's objects
+# (or X, the target the planner names). Two skills execute no stage of PSL's six of their own;
+# they are mapped to the condition that holds while they run:
+#   "lift wrench": the wrench stays grasped -> grasp; "place hammer" names no target: put the
+#   hammer down where it is -> place at the hammer.
+skills:
+  "grasp cube": {operator: grasp, object: cube in red bin}
+  "place cube on/in X": {operator: place, object: X}
+  "grasp hammer": {operator: grasp, object: red hammer}
+  "place hammer": {operator: place, object: red hammer}
+  "hit nail with hammer": {operator: push, object: nail}
+  "grasp wrench": {operator: grasp, object: green wrench}
+  "lift wrench": {operator: grasp, object: green wrench}
+
+# Bodies: Meta-World's wrench is the body asmbly_peg (child of RoundNut, which has no geoms), the
+# peg the body peg; the hammer the body hammer (child of hammerbody), the nail nail_link (in
+# the box hammerblock), pushed in along NailSlideJoint; Bin-Picking's cube is objA (green, in
+# the red bin binA), the goal bin binB (blue).
+# saycan_plan: OURS (the paper prints no SayCan plans). The library has no skill that puts the
+# wrench on a peg, so MW-Assembly's skill plan stops at lifting it.
+tasks:
+  assembly:
+    description: "put the green wrench on the maroon peg"
+    plan: [["green wrench", "grasp"], ["maroon peg", "place"]]
+    saycan_plan: ["grasp wrench", "lift wrench"]          # ours
+    objects:
+      "green wrench": {stage: wrench, bodies: [asmbly_peg]}
+      "maroon peg": {stage: peg, bodies: [peg]}
+  disassemble:
+    description: "remove the green wrench from the peg"
+    plan: [["green wrench", "grasp"]]
+    saycan_plan: ["grasp wrench", "lift wrench"]          # ours
+    objects:
+      "green wrench": {stage: wrench, bodies: [asmbly_peg]}
+      "peg": {stage: peg, bodies: [peg]}
+  hammer:
+    description: "use the red hammer to push in the nail"
+    plan: [["red hammer", "grasp"], ["nail", "push"]]
+    saycan_plan: ["grasp hammer", "hit nail with hammer"]  # ours
+    objects:
+      "red hammer": {stage: hammer, bodies: [hammer]}
+      "nail": {stage: nail, bodies: [nail_link], joint: NailSlideJoint}
+  bin_picking:
+    description: "move the cube in the red bin into the blue bin"
+    plan: [["cube in red bin", "grasp"], ["blue bin", "place"]]
+    saycan_plan: ["grasp cube", "place cube in blue bin"]  # ours
+    objects:
+      "cube in red bin": {stage: cube, bodies: [objA]}
+      "blue bin": {stage: blue bin, bodies: [binB]}
+      "red bin": {stage: red bin, bodies: [binA]}

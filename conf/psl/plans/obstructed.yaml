@@ -1,0 +1,51 @@
+# PSL plan data for the Obstructed suite (tasks/obstructed.py), read through tasks/psl/plans.py.
+# Plain YAML data (not a Hydra group). Sources: PSL appendix §G.4 (descriptions, plans: verbatim,
+# bold markup stripped, trailing periods dropped; OS-Lift's ("red can', "grasp") and
+# OS-Assembly's ("empty hole', "place") mismatched quotes fixed); §E.4 "Obstructed-Suite" (skill
+# library: verbatim, in the paper's order). Schema: see conf/psl/plans/robosuite.yaml's header.
+#
+# Skills map to the (operator, object) stage they execute, object a key of the task's objects
+# (or X). "move table leg" executes none of PSL's six conditions: the leg stays held while it
+# moves -> grasp at the leg.
+skills:
+  "grasp can": {operator: grasp, object: red can}
+  "place can in bin": {operator: place, object: wooden bin}
+  "insert table leg in X": {operator: place, object: X}
+  "move table leg": {operator: grasp, object: table leg}
+  "grasp cube": {operator: grasp, object: red block}
+  "place cube on table": {operator: place, object: table}
+  "push cube": {operator: push, object: red block}
+
+# saycan_plan: OURS (the paper prints no SayCan plans).
+# Bodies: the obstacles of each task are the geoms of one body, obstacles.
+tasks:
+  lift:
+    description: "lift red can from wooden bin"
+    plan: [["red can", "grasp"]]
+    saycan_plan: ["grasp can"]                            # ours
+    objects:
+      "red can": {stage: can, bodies: [can_main]}
+      "wooden bin": {stage: wooden bin, bodies: [obstacles]}   # its four walls are all of obstacles
+  push:
+    description: "push the red block onto the green circle"
+    # §G's plan is [("red block", "grasp")] verbatim; the suite's one stage is "push block" (the
+    # block pushed to the goal), so the operator is overridden for the internal stage only.
+    plan: [["red block", "grasp"]]
+    stage_operators: [push]
+    saycan_plan: ["push cube"]                            # ours
+    objects:
+      # Imperfect: our block is green (rgba 0.1 0.6 0.1), not red as the description says.
+      "red block": {stage: block, bodies: [block_main]}
+      # The green circle is the site push_goal, which segmentation does not show (sites are no
+      # geoms); no body of its own: obstacles holds it (with the channel walls).
+      "green circle": {stage: green circle, bodies: [obstacles]}
+      "table": {stage: table, bodies: [table]}
+  assembly:
+    description: "move the table leg, which is already in your hand, into the empty hole"
+    plan: [["empty hole", "place"]]
+    saycan_plan: ["insert table leg in empty hole"]       # ours
+    objects:
+      # The hole has no body of its own (it is the gap between four plate boxes): obstacles holds
+      # the plate, the three standing legs and the wall.
+      "empty hole": {stage: empty hole, bodies: [obstacles]}
+      "table leg": {stage: table leg, bodies: [leg]}      # fixed in the gripper

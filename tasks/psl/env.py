@@ -1,0 +1,470 @@
+"""The PSL env (`task.method=psl`): a manipulation task with Plan-Seq-Learn's Plan and Sequencing
+modules in front of the learner (the appendix's Algorithm 2).
+
+On reset, and each time a stage ends, the Sequencing module moves the robot to the next stage's
+region, from vision only: the two calibrated RGB-D views -> segmented point clouds -> the target's
+estimated position -> an end-effector pose for the stage's operator -> IK -> a joint-space path
+around the scene's points (OMPL) -> execution (`seq.mode=plan`: through the suite's own
+controller; `teleport`: joints set to the path's end, the official code's fast mode). The learner
+then acts for at most `psl.stage_horizon` steps or until the stage's termination condition
+holds (§D.3.1), computed from the same estimated poses; the episode ends after the last stage,
+when a stage runs out of steps, or when the Sequencing module fails (`seq_failed`). Reward and
+success stay the task's own; `stage_flags`/`stages_done` stay the simulator's, beside PSL's own
+`stages_completed` from vision.
+
+Observations: `task.obs=wrist` (the paper's: wrist RGB + proprio) or `task.obs=local_state`
+(`observation` = proprio, the estimated stage object and target relative to the end effector,
+and the stage's operator, one-hot: what a CPU learner reads).
+"""
+from __future__ import annotations
+
+import copy
+import time
+from types import SimpleNamespace
+
+import mujoco
+import numpy as np
+import torch
+from torchrl.data import Unbounded
+
+from tasks import TaskConfigError, render
+from tasks.manipulation import ManipulationEnv, Scene
+from tasks.psl import plan as plan_module
+from tasks.psl import plans as plan_data
+from tasks.psl.perception import ScenePerception, SimulatorSegmenter, View
+from tasks.psl.planning import ArmKinematics, PointCloudCollision, densify, plan_path, solve_ik
+
+OPERATORS = plan_module.OPERATORS
+# A geom group MuJoCo's default view option leaves out (0-2 are drawn) and no camera of ours shows.
+UNDRAWN_GROUP = 4
+# Episode metrics PSL adds to the task's own (summed over the episode, read at its last step).
+METRICS = ("stages_reached", "stages_completed", "seq_failed", "seq_steps", "learner_steps", "seq_contacts")
+
+
+def robot_bodies(model: mujoco.MjModel, arm_joints) -> list[int]:
+    """Every body of the robot's kinematic tree (the root body under the world that holds the arm)."""
+    root = model.jnt_bodyid[model.joint(arm_joints[0]).id]
+    while model.body_parentid[root] != 0:
+        root = model.body_parentid[root]
+
+    def under(body):
+        while body not in (root, 0):
+            body = model.body_parentid[body]
+        return body == root
+    return [b for b in range(model.nbody) if under(b)]
+
+
+class Snapshot:
+    """One moment's two views and what was estimated from them, each object at most once."""
+
+    def __init__(self, perception: ScenePerception, views: list[View]):
+        self.perception, self.views, self._points = perception, views, {}
+
+    def points(self, label: str) -> np.ndarray:
+        if label not in self._points:
+            self._points[label] = self.perception.object_points(self.views, label)
+        return self._points[label]
+
+    def position(self, label: str | None) -> np.ndarray | None:
+        if label is None:
+            return None
+        points = self.points(label)
+        return points.mean(axis=0) if len(points) else None
+
+
+class Sequencer:
+    """The Sequencing module (§D.2) over one scene: perceive, choose the stage's end-effector
+    target, solve IK, plan in joint space against the scene's point cloud, execute."""
+
+    def __init__(self, scene: Scene, cfg: dict, grounding: dict[str, dict]):
+        seq, model = cfg["seq"], scene.model
+        self.scene, self.seq, self.grounding = scene, seq, grounding
+        self.cameras_names = list(cfg["fixed_cameras"][:2])   # §D.2: two calibrated views
+        self.robot_body_ids = robot_bodies(model, scene.arm_joints)
+        self.view_model = _robot_drawn_by_collision_geometry(model, self.robot_body_ids)
+        self.view_data = mujoco.MjData(self.view_model)
+        self.cameras = render.Cameras(self.view_model, self.view_data, self.cameras_names, int(seq["camera_size"]),
+                                      cfg["render"], depth=True, segmentation=True)
+        body_names = [model.body(b).name for b in range(model.nbody)]
+        segmenter = SimulatorSegmenter(body_names, {label: list(g["bodies"]) for label, g in grounding.items()},
+                                       robot_bodies=[body_names[b] for b in self.robot_body_ids])
+        low, high = cfg["workspace"]
+        self.perception = ScenePerception(segmenter, np.asarray(low, float), np.asarray(high, float))
+        self.ee_site = model.site(scene.ee_site).id
+        self.kinematics = ArmKinematics(model, list(scene.arm_joints), model.site(self.ee_site).name)
+        self.home_rotation = None   # the end effector's orientation at the first reset: "gripper down"
+        robot = np.zeros(model.nbody, bool)
+        robot[self.robot_body_ids] = True
+        self._robot_geom = robot[model.geom_bodyid]
+
+    # ------------------------------------------------------------------------------- perceive
+    def snapshot(self) -> Snapshot:
+        """The two views now: the scene's state copied onto the viewing model, then rendered."""
+        model, data, view = self.scene.model, self.scene.data, self.view_data
+        view.qpos[:], view.mocap_pos[:], view.mocap_quat[:] = data.qpos, data.mocap_pos, data.mocap_quat
+        # Some suites move fixed bodies at reset (robosuite's target markers): the model's poses too.
+        self.view_model.body_pos[:], self.view_model.body_quat[:] = model.body_pos, model.body_quat
+        mujoco.mj_kinematics(self.view_model, view)
+        mujoco.mj_camlight(self.view_model, view)
+        views = []
+        for name in self.cameras_names:
+            depth, segmentation = self.cameras.depth_and_segmentation(name)
+            views.append(View(name=name, depth=depth[0], segmentation=segmentation[0],
+                              K=self.cameras.intrinsics(name), pose=self.cameras.pose(name)))
+        return Snapshot(self.perception, views)
+
+    def arm_q(self) -> np.ndarray:
+        model, data = self.scene.model, self.scene.data
+        return np.array([data.qpos[model.joint(j).qposadr[0]] for j in self.scene.arm_joints])
+
+    def ee_position(self) -> np.ndarray:
+        return self.scene.data.site_xpos[self.ee_site].copy()
+
+    # ----------------------------------------------------------------------------- the target
+    def target_position(self, stage: plan_module.Stage, seen: Snapshot, held: str | None) -> np.ndarray | None:
+        """Where the end effector goes for a stage: above the object to grasp, above the target
+        region with the held object hanging over it, or beside the handle/knob to act on."""
+        where = seen.position(stage.object)
+        if where is None:
+            return None
+        seq = self.seq
+        if stage.operator == "grasp":
+            return where + [0.0, 0.0, seq["approach_height"]]
+        if stage.operator == "place":
+            hanging = np.zeros(3)
+            if held is not None:
+                carried = seen.position(held)
+                if carried is not None:
+                    hanging = self.ee_position() - carried
+            return where + [0.0, 0.0, seq["place_height"]] + hanging
+        # push / open / close / turn: stand off from the part, on the robot's side of it.
+        base = self.scene.data.xpos[self.robot_body_ids[0]]
+        toward_robot = (base - where) * [1.0, 1.0, 0.0]
+        toward_robot /= max(np.linalg.norm(toward_robot), 1e-9)
+        return where + seq["standoff"] * toward_robot
+
+    # ------------------------------------------------------------------------------- the move
+    def go_to(self, stage: plan_module.Stage, held: str | None, rng: np.random.Generator) -> dict:
+        """Move the robot to the stage's region. Returns what happened: ok, reason, steps taken
+        through the controller, collision checks, and the time of each phase."""
+        times, out = {}, {"ok": False, "reason": "", "steps": 0, "checks": 0, "contacts": 0}
+        clock = time.perf_counter()
+        seen = self.snapshot()
+        carried = [held] if held else []
+        scene_points = self.perception.scene_points(seen.views, exclude=tuple(carried))
+        target = self.target_position(stage, seen, held)
+        self.kinematics.sync(self.scene.data)
+        self.kinematics.detach()
+        if held:
+            held_points = seen.points(held)
+            if len(held_points):
+                self.kinematics.attach(held_points)
+        times["perception_s"] = time.perf_counter() - clock
+        out["times"] = times
+        if target is None:
+            out["reason"] = f"{stage.object!r} not seen"
+            return out
+        q_start = self.arm_q()
+        checker = PointCloudCollision(_untouched(scene_points, self.kinematics, q_start, self.seq["margin"]),
+                                      margin=self.seq["margin"])
+
+        def valid(q):
+            centres, radii = self.kinematics.spheres(q)
+            return not checker.collides(centres, radii)
+
+        clock = time.perf_counter()
+        q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng, valid=valid)
+        times["ik_s"] = time.perf_counter() - clock
+        if q_goal is None:
+            out["reason"] = "no collision-free IK solution"
+            return out
+        clock = time.perf_counter()
+        result = plan_path(self.kinematics, valid, q_start, q_goal, max_checks=int(self.seq["max_checks"]),
+                           planner=self.seq["planner"], seed=int(rng.integers(2**31)))
+        times["planning_s"] = time.perf_counter() - clock
+        out["checks"], out["plan_status"] = result.checks, result.status
+        if result.path is None:
+            out["reason"] = f"motion planning {result.status}"
+            return out
+        clock = time.perf_counter()
+        bodies = [b for label in carried for b in self.grounding[label]["bodies"]]
+        if self.seq["mode"] == "teleport":
+            self.scene.teleport(q_goal, carried=tuple(bodies))
+        else:
+            out["steps"], out["contacts"] = self._follow(result.path, gripper=1.0 if held else -1.0,
+                                                         carried=bodies)
+        times["execution_s"] = time.perf_counter() - clock
+        out["ok"] = True
+        return out
+
+    def _follow(self, path, gripper: float, carried) -> tuple[int, int]:
+        """Track the path's waypoints with the suite's end-effector controller; count the steps
+        and those in which the robot touched anything but itself and what it holds."""
+        seq, steps, contacts = self.seq, 0, 0
+        allowed = {self.scene.model.body(name).id for name in carried}
+        for q in densify(path, float(seq["waypoint_step"])):
+            goal, goal_rotation = self.kinematics.fk(q)
+            for _ in range(int(seq["steps_per_waypoint"])):
+                data = self.scene.data
+                error = goal - data.site_xpos[self.ee_site]
+                if np.linalg.norm(error) < float(seq["waypoint_tolerance"]):
+                    break
+                rotation = _rotation_error(goal_rotation, data.site_xmat[self.ee_site].reshape(3, 3))
+                self.scene.step(self.scene.arm_action(error, rotation, gripper))
+                steps += 1
+                contacts += self._touching(allowed)
+        return steps, contacts
+
+    def _touching(self, allowed: set[int]) -> bool:
+        data, model = self.scene.data, self.scene.model
+        for contact in data.contact[:data.ncon]:
+            robot1, robot2 = self._robot_geom[contact.geom1], self._robot_geom[contact.geom2]
+            if robot1 == robot2:
+                continue
+            other = contact.geom2 if robot1 else contact.geom1
+            if model.geom_bodyid[other] not in allowed:
+                return True
+        return False
+
+
+def _robot_drawn_by_collision_geometry(model: mujoco.MjModel, robot: list[int]) -> mujoco.MjModel:
+    """A copy of the model for the Sequencing views in which the robot is drawn by its collision
+    geometry instead of its visual meshes. Its pixels are only masked out of the cloud, so what
+    matters of it is what it hides; on a CPU rasterizer the robot's meshes are most of a frame's
+    cost (robosuite's Panda: 168k of the scene's 182k faces)."""
+    view = copy.deepcopy(model)
+    on_robot = np.isin(view.geom_bodyid, robot)
+    collides = (view.geom_contype != 0) | (view.geom_conaffinity != 0)
+    view.geom_group[on_robot & ~collides] = UNDRAWN_GROUP
+    view.geom_group[on_robot & collides] = 0
+    view.geom_rgba[on_robot & collides, 3] = 1.0
+    return view
+
+
+def _untouched(points: np.ndarray, kinematics, q, margin: float) -> np.ndarray:
+    """The scene's points minus those the robot already touches where it stands (the surface
+    under the gripper, the object in its hand): the planner must be able to leave."""
+    if not len(points):
+        return points
+    from scipy.spatial import cKDTree
+    centres, radii = kinematics.spheres(q)
+    tree = cKDTree(points)
+    touching = set()
+    for centre, radius in zip(centres, radii):
+        touching.update(tree.query_ball_point(centre, radius + margin))
+    keep = np.ones(len(points), bool)
+    keep[list(touching)] = False
+    return points[keep]
+
+
+def _rotation_error(goal: np.ndarray, current: np.ndarray) -> np.ndarray:
+    """Axis-angle (world) that turns `current` into `goal`."""
+    quat_goal, quat_now, error = np.empty(4), np.empty(4), np.empty(3)
+    mujoco.mju_mat2Quat(quat_goal, goal.reshape(-1))
+    mujoco.mju_mat2Quat(quat_now, current.reshape(-1))
+    mujoco.mju_subQuat(error, quat_goal, quat_now)   # in the current frame
+    return current @ error
+
+
+class StageMonitor:
+    """§D.3.1's stage termination conditions, from the estimated poses only."""
+
+    def __init__(self, sequencer: Sequencer, grounding: dict, cfg: dict):
+        self.sequencer, self.grounding, self.psl = sequencer, grounding, cfg["psl"]
+
+    def begin(self, stage, seen: Snapshot) -> dict:
+        """What a stage's check compares against: the object's pose when the stage began."""
+        position = seen.position(stage.object)
+        return {"start": None if position is None else position.tolist()}
+
+    def holds(self, stage, start: dict, seen: Snapshot, held: str | None, gripper: float) -> bool:
+        psl = self.psl
+        operator = stage.operator
+        if operator == "grasp":
+            now = seen.position(stage.object)
+            if now is None or start["start"] is None:
+                return False
+            risen = now[2] - start["start"][2] > float(psl["lift"])
+            caged = np.linalg.norm(now - self.sequencer.ee_position()) < float(psl["cage_radius"])
+            return bool(risen and caged and gripper > 0)
+        if operator == "place":
+            target, moved = seen.position(stage.object), seen.position(held)
+            if target is None or moved is None:
+                return False
+            offset = moved - target
+            return bool(np.linalg.norm(offset[:2]) < float(psl["place_radius"])
+                        and abs(offset[2]) < float(psl["place_height"]))
+        now = seen.position(stage.object)
+        if now is None or start["start"] is None:
+            return False
+        start_position = np.asarray(start["start"])
+        if operator == "push":
+            return bool(np.linalg.norm((now - start_position)[:2]) > float(psl["push_distance"]))
+        return self._articulated(stage, start_position, now)
+
+    def _articulated(self, stage, start, now) -> bool:
+        """open / close / turn: how far the part moved about (hinge) or along (slide) its joint,
+        whose place in the scene is the articulation's prior; never the joint's state."""
+        joint_name = self.grounding[stage.object].get("joint")
+        if joint_name is None:
+            return bool(np.linalg.norm(now - start) > float(self.psl["push_distance"]))
+        model, data = self.sequencer.scene.model, self.sequencer.scene.data
+        joint = model.joint(joint_name).id
+        anchor, axis = data.xanchor[joint], data.xaxis[joint]
+        if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_SLIDE:
+            moved = abs(float(np.dot(now - start, axis)))
+            return moved > float(self.psl["slide_distance"])
+        before, after = start - anchor, now - anchor
+        before, after = before - np.dot(before, axis) * axis, after - np.dot(after, axis) * axis
+        if min(np.linalg.norm(before), np.linalg.norm(after)) < 1e-3:
+            return False
+        angle = np.arccos(np.clip(np.dot(before, after) / np.linalg.norm(before) / np.linalg.norm(after), -1, 1))
+        return bool(angle > float(self.psl["turn_angle"]))
+
+
+class PSLEnv(ManipulationEnv):
+    """A manipulation task's scene behind the Plan and Sequencing modules; the learner acts only
+    inside each stage's region."""
+
+    def __init__(self, scene: Scene, cfg: dict, seed: int = 0, evaluation: bool = False):
+        family, name = cfg["family"], cfg["name"]
+        self.plan = make_plan(cfg)
+        self.grounding = plan_data.load(family)["tasks"][name]["objects"]
+        self.local_state = cfg["obs"] == "local_state"
+        super().__init__(scene, {**cfg, "obs": "state" if self.local_state else cfg["obs"]}, seed=seed,
+                         evaluation=evaluation)
+        self.cfg = cfg
+        self.stage_horizon = int(cfg["psl"]["stage_horizon"])
+        self.sequencer = Sequencer(scene, cfg, self.grounding)
+        self.monitor = StageMonitor(self.sequencer, self.grounding, cfg)
+        specs = {name: Unbounded(shape=(1,), dtype=torch.float32) for name in METRICS}
+        specs.update(stage_index=Unbounded(shape=(1,), dtype=torch.int64),
+                     stage_operator=Unbounded(shape=(1,), dtype=torch.int64),
+                     stage_steps=Unbounded(shape=(1,), dtype=torch.int64),
+                     object_relative=Unbounded(shape=(3,), dtype=torch.float32),
+                     target_relative=Unbounded(shape=(3,), dtype=torch.float32))
+        # Metres (rad) per unit of each end-effector action dimension: how a scripted policy
+        # (algo=saycan) turns a displacement into this suite's action, without knowing the suite.
+        unit = np.eye(3) * 1e-3
+        self.ee_scale = np.array([1e-3 / max(abs(scene.arm_action(e, np.zeros(3), 0.0)[i]), 1e-12)
+                                  for i, e in enumerate(unit)] +
+                                 [1e-3 / max(abs(scene.arm_action(np.zeros(3), e, 0.0)[3 + i]), 1e-12)
+                                  for i, e in enumerate(unit) if len(scene.action_low) > 4])
+        specs["ee_scale"] = Unbounded(shape=self.ee_scale.shape, dtype=torch.float32)
+        if self.local_state:
+            size = len(scene.proprio()) + 3 + 3 + len(OPERATORS)
+            specs["observation"] = Unbounded(shape=(size,), dtype=torch.float32)
+        for key, spec in specs.items():
+            self.observation_spec[key] = spec
+
+    # --------------------------------------------------------------------------- the episode
+    def _reset(self, tensordict=None, **kwargs):
+        self.scene.reset(int(self.rng.integers(2**31)))
+        if self.sequencer.home_rotation is None:
+            self.sequencer.home_rotation = self.scene.data.site_xmat[self.sequencer.ee_site].reshape(3, 3).copy()
+        self.ep = SimpleNamespace(t=0, success=False, stages_done=0, flags=self.scene.stage_flags(),
+                                  stage=0, stage_t=0, start={}, held=None, gripper=-1.0, ended=False,
+                                  stages_reached=0, stages_completed=0, seq_failed=0, seq_steps=0, seq_contacts=0,
+                                  estimates={})
+        self._enter_stage()
+        return self._observe(reward=None, terminated=False)
+
+    def _enter_stage(self) -> None:
+        """Run the Sequencing module to the current stage's region (or end the episode)."""
+        ep, stage = self.ep, self.plan[self.ep.stage]
+        outcome = self.sequencer.go_to(stage, ep.held, self.rng)
+        ep.seq_steps += outcome["steps"]
+        ep.seq_contacts += outcome["contacts"]
+        if outcome["steps"]:
+            self._update_progress()
+        self.last_sequencing = outcome
+        if not outcome["ok"]:
+            ep.seq_failed, ep.ended = 1, True
+            return
+        ep.stages_reached += 1
+        ep.stage_t = 0
+        seen = self.sequencer.snapshot()
+        ep.start = self.monitor.begin(stage, seen)
+        self._estimate(seen)
+
+    def _step(self, tensordict):
+        ep = self.ep
+        action = np.clip(tensordict["action"].numpy().astype(np.float64), self.scene.action_low, self.scene.action_high)
+        ep.gripper = float(action[-1])
+        reward = self.scene.step(action)
+        ep.t += 1
+        ep.stage_t += 1
+        self._update_progress()
+        seen = self.sequencer.snapshot()
+        stage = self.plan[ep.stage]
+        if self.monitor.holds(stage, ep.start, seen, ep.held, ep.gripper):
+            ep.stages_completed += 1
+            ep.held = stage.object if stage.operator == "grasp" else None
+            ep.stage += 1
+            if ep.stage == len(self.plan):
+                ep.ended = True
+            else:
+                self._enter_stage()
+                seen = self.sequencer.snapshot()
+        elif ep.stage_t >= self.stage_horizon:
+            ep.ended = True
+        self._estimate(seen)
+        terminated = ep.ended and ep.stage == len(self.plan)
+        return self._observe(reward=reward, terminated=terminated, truncated=ep.ended and not terminated)
+
+    def _estimate(self, seen: Snapshot) -> None:
+        """The stage object's and target's estimated positions relative to the end effector."""
+        ep = self.ep
+        stage = self.plan[min(ep.stage, len(self.plan) - 1)]
+        ee = self.sequencer.ee_position()
+        focus = ep.held if stage.operator == "place" and ep.held else stage.object
+        where = seen.position(focus)
+        target = seen.position(stage.object) if stage.operator == "place" else None
+        ep.estimates = {"object": np.zeros(3) if where is None else where - ee,
+                        "target": np.zeros(3) if target is None else target - ee,
+                        "operator": OPERATORS.index(stage.operator)}
+
+    def _observe(self, reward, terminated: bool, truncated: bool = False):
+        ep = self.ep
+        td = super()._observe(reward=reward, terminated=terminated)
+        td["truncated"] = torch.tensor([truncated])
+        td["done"] = torch.tensor([terminated or truncated])
+        for name in METRICS:
+            td[name] = torch.tensor([float(ep.t if name == "learner_steps" else getattr(ep, name))])
+        estimates = ep.estimates
+        td["stage_index"] = torch.tensor([ep.stage])
+        td["stage_operator"] = torch.tensor([estimates["operator"]])
+        td["stage_steps"] = torch.tensor([ep.stage_t])
+        td["object_relative"] = torch.as_tensor(estimates["object"], dtype=torch.float32)
+        td["target_relative"] = torch.as_tensor(estimates["target"], dtype=torch.float32)
+        td["ee_scale"] = torch.as_tensor(self.ee_scale, dtype=torch.float32)
+        if self.local_state:
+            operator = np.eye(len(OPERATORS))[estimates["operator"]]
+            td["observation"] = torch.as_tensor(np.concatenate([self.scene.proprio(), estimates["object"],
+                                                                estimates["target"], operator]),
+                                                dtype=torch.float32)
+        return td
+
+
+def make_plan(cfg: dict) -> list:
+    """The task's plan: §G's stages (PSL) or a §E.4 skill plan (SayCan), as (object, operator)
+    stages. The plan's seed is fixed, not the run's: every episode and seed follows one plan."""
+    make = plan_module.make_plan if cfg["plan"]["prompt"] == "stages" else plan_module.make_skill_plan
+    return make(cfg["plan"], cfg["family"], cfg["name"], seed=0)
+
+
+def check(cfg: dict) -> None:
+    """What `task.method=psl` needs, checked before anything is written."""
+    if int(cfg["psl"]["stage_horizon"]) < 1:
+        raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, got {cfg['psl']['stage_horizon']}")
+    if cfg["seq"]["mode"] not in ("teleport", "plan"):
+        raise TaskConfigError(f"unknown seq.mode {cfg['seq']['mode']!r}; valid: teleport, plan")
+    if cfg["plan"]["prompt"] not in ("stages", "skills"):
+        raise TaskConfigError(f"unknown plan.prompt {cfg['plan']['prompt']!r}; valid: stages, skills")
+    plan_module.check(cfg["plan"])
+    stages = make_plan(cfg)
+    objects = plan_data.load(cfg["family"])["tasks"][cfg["name"]]["objects"]
+    for stage in stages:
+        if stage.object not in objects:
+            raise TaskConfigError(f"the plan names {stage.object!r}, which task {cfg['family']}/{cfg['name']} "
+                                  f"does not have; valid: {', '.join(objects)}")
