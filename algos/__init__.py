@@ -30,6 +30,7 @@ class Algorithm:
 
     frames_per_batch: int = 1  # frames the runner collects between two calls to `update`
     updates: int = 0           # learner updates so far (gradient steps, or table updates)
+    learns: bool = True        # False for a scripted policy: its record is one evaluation
 
     def act(self, td: TensorDictBase, explore: bool) -> TensorDictBase:
         raise NotImplementedError

@@ -22,6 +22,8 @@ OPEN, CLOSED = -1.0, 1.0
 
 
 class SayCan(Algorithm):
+    learns = False
+
     def __init__(self, cfg, action_spec):
         self.cfg, self.action_dim = cfg, action_spec.shape[-1]
         self.frames_per_batch = int(cfg["frames_per_batch"])

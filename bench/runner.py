@@ -194,7 +194,9 @@ def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
     eval_env = tasks.make(task_cfg, seed=int(cfg.seed) + EVAL_SEED_OFFSET, evaluation=True)
     algo = algos.build(cfg.algo, eval_env.observation_spec, eval_env.action_spec, workdir=record.dir)
     logger = MetricLogger(cfg.logger, record.dir, identity)
-    metric_keys = list(task_cfg.metrics) + (list(task_cfg.psl.metrics) if task_cfg.get("method") == "psl" else [])
+    metric_keys = list(task_cfg.metrics)
+    if task_cfg.get("method") == "psl":
+        metric_keys += list(task_cfg.psl.metrics)
     action_repeat = int(task_cfg.get("action_repeat", 1))
     run_eval = partial(evaluate, eval_env, algo, int(budget.eval_episodes),
                        int(task_cfg.get("eval_max_episode_steps", task_cfg.max_episode_steps)), metric_keys,
@@ -235,7 +237,7 @@ def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
     started = time.perf_counter() - c.wall_s
     with _StopFlag() as stop, tqdm(total=total, initial=c.env_steps, unit="step", dynamic_ncols=True,
                                    disable=not cfg.progress, desc=identity["task"]) as bar:
-        while c.env_steps < total and not stop.requested:
+        while algo.learns and c.env_steps < total and not stop.requested:
             frames = []
             steps = min(math.ceil(algo.frames_per_batch / num_envs),
                         math.ceil((total - c.env_steps) / num_envs))

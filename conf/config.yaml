@@ -59,7 +59,8 @@ psl:
   stage_horizon: 25  # learner steps per stage (§D.3.2)
   # Stage termination from the estimated poses (§D.3.1); thresholds as the suites' own checks use them.
   lift: 0.02           # grasp: the object rose this much (m) since the stage began ...
-  cage_radius: 0.04    # ... its centre is this close (m) to the gripper's, and the gripper is closed
+  cage_margin: 0.01    # ... at least cage_points of its points lie within this (m) of the gripper's
+  cage_points: 5       #     collision spheres, and the gripper is commanded closed
   place_radius: 0.05   # place: the held object within this (m, xy) of the target's centre ...
   place_height: 0.08   # ... and this (m, z)
   push_distance: 0.05  # push: moved this far (m, xy)

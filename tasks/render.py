@@ -112,9 +112,10 @@ class Cameras:
         ids = np.where(geom[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, geom[..., 0], -1)
         return self.geom_body[ids][None].astype(np.int64)
 
-    def depth_and_segmentation(self, name) -> tuple[np.ndarray, np.ndarray]:
+    def depth_and_segmentation(self, name, per: str = "body") -> tuple[np.ndarray, np.ndarray]:
         """`depth(name)` and `segmentation(name)` from one pass: MuJoCo's depth pass already draws
-        flat segment colours, so one render and one read give both."""
+        flat segment colours, so one render and one read give both. `per="geom"` gives geom ids
+        instead of body ids (parts of a body: a door's handle)."""
         renderer = self._depth
         renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
         scene, context = renderer.scene, renderer._mjr_context
@@ -140,8 +141,10 @@ class Cameras:
             geom = scene.geoms[index]
             if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
                 geom_of_segment[geom.segid + 1] = geom.objid
-        bodies = self.geom_body[geom_of_segment[np.minimum(segment, n)]]
-        return np.flipud(metres)[None].copy(), np.flipud(bodies)[None].astype(np.int64).copy()
+        ids = geom_of_segment[np.minimum(segment, n)]
+        if per == "body":
+            ids = self.geom_body[ids]
+        return np.flipud(metres)[None].copy(), np.flipud(ids)[None].astype(np.int64).copy()
 
     def intrinsics(self, name) -> np.ndarray:
         """3x3 pinhole matrix K of the square image (MuJoCo's fovy is vertical)."""

@@ -29,6 +29,7 @@ from torchrl.data import Unbounded
 
 from tasks import TaskConfigError, render
 from tasks.manipulation import ManipulationEnv, Scene
+from tasks.render import descends
 from tasks.psl import plan as plan_module
 from tasks.psl import plans as plan_data
 from tasks.psl.perception import ScenePerception, SimulatorSegmenter, View
@@ -52,6 +53,22 @@ def robot_bodies(model: mujoco.MjModel, arm_joints) -> list[int]:
             body = model.body_parentid[body]
         return body == root
     return [b for b in range(model.nbody) if under(b)]
+
+
+def object_geoms(model: mujoco.MjModel, grounding: dict) -> list[int]:
+    """The geoms a label's pixels come from: every geom of its bodies, or with `part: {site,
+    radius}` only those of its bodies within `radius` of the site, both taken in the body's own
+    frame (the model's geometry, not the scene's state): a handle that is a geom of its door."""
+    bodies = [model.body(name).id for name in grounding["bodies"]]
+    geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] in bodies]
+    part = grounding.get("part")
+    if part:
+        site = model.site(part["site"])
+        geoms = [g for g in geoms if model.geom_bodyid[g] == site.bodyid[0]
+                 and np.linalg.norm(model.geom_pos[g] - site.pos) <= float(part["radius"])]
+        if not geoms:
+            raise TaskConfigError(f"no geom of {grounding['bodies']} within {part['radius']} m of site {part['site']}")
+    return geoms
 
 
 class Snapshot:
@@ -85,9 +102,11 @@ class Sequencer:
         self.view_data = mujoco.MjData(self.view_model)
         self.cameras = render.Cameras(self.view_model, self.view_data, self.cameras_names, int(seq["camera_size"]),
                                       cfg["render"], depth=True, segmentation=True)
-        body_names = [model.body(b).name for b in range(model.nbody)]
-        segmenter = SimulatorSegmenter(body_names, {label: list(g["bodies"]) for label, g in grounding.items()},
-                                       robot_bodies=[body_names[b] for b in self.robot_body_ids])
+        # The segmenter works on geoms, so that a label can be part of a body (a door's handle).
+        geoms = [f"geom {g}" for g in range(model.ngeom)]
+        robot_geoms = [geoms[g] for g in np.flatnonzero(np.isin(model.geom_bodyid, self.robot_body_ids))]
+        segmenter = SimulatorSegmenter(geoms, {label: [geoms[g] for g in object_geoms(model, g)]
+                                               for label, g in grounding.items()}, robot_bodies=robot_geoms)
         low, high = cfg["workspace"]
         self.perception = ScenePerception(segmenter, np.asarray(low, float), np.asarray(high, float))
         self.ee_site = model.site(scene.ee_site).id
@@ -108,7 +127,7 @@ class Sequencer:
         mujoco.mj_camlight(self.view_model, view)
         views = []
         for name in self.cameras_names:
-            depth, segmentation = self.cameras.depth_and_segmentation(name)
+            depth, segmentation = self.cameras.depth_and_segmentation(name, per="geom")
             views.append(View(name=name, depth=depth[0], segmentation=segmentation[0],
                               K=self.cameras.intrinsics(name), pose=self.cameras.pose(name)))
         return Snapshot(self.perception, views)
@@ -271,6 +290,10 @@ class StageMonitor:
 
     def __init__(self, sequencer: Sequencer, grounding: dict, cfg: dict):
         self.sequencer, self.grounding, self.psl = sequencer, grounding, cfg["psl"]
+        model, kinematics = sequencer.scene.model, sequencer.kinematics
+        wrist = model.jnt_bodyid[model.joint(sequencer.scene.arm_joints[-1]).id]
+        below_wrist = [b for b in range(model.nbody) if b != wrist and descends(model, b, wrist)]
+        self.gripper_spheres = np.isin(model.geom_bodyid[kinematics.sphere_geom], below_wrist)
 
     def begin(self, stage, seen: Snapshot) -> dict:
         """What a stage's check compares against: the object's pose when the stage began."""
@@ -285,8 +308,7 @@ class StageMonitor:
             if now is None or start["start"] is None:
                 return False
             risen = now[2] - start["start"][2] > float(psl["lift"])
-            caged = np.linalg.norm(now - self.sequencer.ee_position()) < float(psl["cage_radius"])
-            return bool(risen and caged and gripper > 0)
+            return bool(risen and gripper > 0 and self._caged(seen.points(stage.object)))
         if operator == "place":
             target, moved = seen.position(stage.object), seen.position(held)
             if target is None or moved is None:
@@ -301,6 +323,15 @@ class StageMonitor:
         if operator == "push":
             return bool(np.linalg.norm((now - start_position)[:2]) > float(psl["push_distance"]))
         return self._articulated(stage, start_position, now)
+
+    def _caged(self, points: np.ndarray) -> bool:
+        """The gripper holds the object: enough of its points lie against the gripper's collision
+        spheres (the hand and fingers, below the arm's last joint)."""
+        kinematics = self.sequencer.kinematics
+        kinematics.sync(self.sequencer.scene.data)
+        centres, radii = kinematics.spheres(mask=self.gripper_spheres)
+        distance = np.linalg.norm(points[:, None, :] - centres[None], axis=-1) - radii[None]
+        return int((distance.min(axis=1) < float(self.psl["cage_margin"])).sum()) >= int(self.psl["cage_points"])
 
     def _articulated(self, stage, start, now) -> bool:
         """open / close / turn: how far the part moved about (hinge) or along (slide) its joint,
@@ -378,14 +409,14 @@ class PSLEnv(ManipulationEnv):
         if outcome["steps"]:
             self._update_progress()
         self.last_sequencing = outcome
-        if not outcome["ok"]:
+        seen = self.sequencer.snapshot()
+        self._estimate(seen)
+        if not outcome["ok"]:   # recorded in the episode, never raised: the episode ends here
             ep.seq_failed, ep.ended = 1, True
             return
         ep.stages_reached += 1
         ep.stage_t = 0
-        seen = self.sequencer.snapshot()
         ep.start = self.monitor.begin(stage, seen)
-        self._estimate(seen)
 
     def _step(self, tensordict):
         ep = self.ep
@@ -396,19 +427,26 @@ class PSLEnv(ManipulationEnv):
         ep.stage_t += 1
         self._update_progress()
         seen = self.sequencer.snapshot()
-        stage = self.plan[ep.stage]
-        if self.monitor.holds(stage, ep.start, seen, ep.held, ep.gripper):
+        stage = self.plan[min(ep.stage, len(self.plan) - 1)]
+        holds = not ep.ended and self.monitor.holds(stage, ep.start, seen, ep.held, ep.gripper)
+        # What the stage checks said this step, beside the simulator's own flag (bench.psl_checks).
+        self.stage_check = {"stage": ep.stage, "vision": holds,
+                            "simulator": bool(ep.flags[ep.stage]) if ep.stage < len(ep.flags) else None}
+        if ep.ended:
+            pass   # the Sequencing module failed on the way to this stage
+        elif holds:
             ep.stages_completed += 1
             ep.held = stage.object if stage.operator == "grasp" else None
             ep.stage += 1
             if ep.stage == len(self.plan):
                 ep.ended = True
             else:
-                self._enter_stage()
-                seen = self.sequencer.snapshot()
+                self._enter_stage()   # perceives again, from where the robot now stands
+                seen = None
         elif ep.stage_t >= self.stage_horizon:
             ep.ended = True
-        self._estimate(seen)
+        if seen is not None:
+            self._estimate(seen)
         terminated = ep.ended and ep.stage == len(self.plan)
         return self._observe(reward=reward, terminated=terminated, truncated=ep.ended and not terminated)
 

@@ -15,7 +15,7 @@ import yaml
 PLANS_DIR = Path(__file__).resolve().parents[2] / "conf" / "psl" / "plans"
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def load(family: str) -> dict:
     """The family's plan data, parsed once (shared: do not mutate)."""
     with open(PLANS_DIR / f"{family}.yaml", encoding="utf-8") as f:

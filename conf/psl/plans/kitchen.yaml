@@ -31,7 +31,8 @@ skills:
 # Upstream's bodies and joints: each knob "knob N" turns knob_Joint_N (its flame "Burner N" slides
 # on its own joint); knob 1 = bottom right, 2 = bottom left, 3 = top right, 4 = top left
 # (upstream's "bottom burner" is qpos 11-12 = knob_Joint_2, its "top burner" 15-16 =
-# knob_Joint_4). Handles have no bodies of their own: they are geoms of their door/bar body.
+# knob_Joint_4). Handles have no bodies of their own: they are geoms of their door/bar body, so
+# `part: {site, radius}` keeps the door's geoms near the handle's site (in the door's own frame).
 # The hinge cabinet element is both doors (qpos 20-21, goal [0, 1.45]): the right door opens.
 #
 # ms3 ... ms10: the appendix prints no descriptions or plans for them (only which stages they
@@ -48,12 +49,15 @@ tasks:
     plan: [["microwave door handle", "open"]]
     saycan_plan: ["grasp microwave handle", "pull microwave handle"]   # ours
     objects: &objects
-      "microwave door handle": {stage: microwave, bodies: [microdoorroot], joint: microwave}
-      "rightmost vertical bar": {stage: slide cabinet, bodies: [slidelink], joint: slide_cabinet}
+      "microwave door handle": {stage: microwave, bodies: [microdoorroot], joint: microwave,
+                                part: {site: microhandle_site, radius: 0.15}}
+      "rightmost vertical bar": {stage: slide cabinet, bodies: [slidelink], joint: slide_cabinet,
+                                 part: {site: slide_site, radius: 0.15}}
       "knob": {stage: light switch, bodies: [lightswitchroot], joint: light_switch}
       "top left burner with the red tip": {stage: top left burner, bodies: ["knob 4"], joint: knob_Joint_4}
       "kettle": {stage: kettle, bodies: [kettleroot]}      # its free joint is on the geom-less body kettle
-      "hinge cabinet": {stage: hinge cabinet, bodies: [hingerightdoor], joint: right_hinge_cabinet}
+      "hinge cabinet": {stage: hinge cabinet, bodies: [hingerightdoor], joint: right_hinge_cabinet,
+                        part: {site: hinge_site2, radius: 0.15}}
       "bottom right burner knob": {stage: bottom right burner, bodies: ["knob 1"], joint: knob_Joint_1}
       "top right burner knob": {stage: top right burner, bodies: ["knob 3"], joint: knob_Joint_3}
       "bottom left burner knob": {stage: bottom left burner, bodies: ["knob 2"], joint: knob_Joint_2}
