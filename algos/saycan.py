@@ -4,8 +4,8 @@ primitives in place of a learner. Run it on the PSL env with the skill-library p
 
 Each stage's primitive reads only what PSL's env estimates from vision: the stage object's (or the
 held object's) and the target's positions relative to the end effector, the stage's operator and
-its step count, and the metres (radians) per unit of each end-effector action (`ee_scale`), so one
-script serves every suite. The primitives follow §E.4: a top grasp lowers the hand onto the object
+its step count, the metres (radians) per unit of each end-effector action (`ee_scale`) and where
+the suite's controller is already heading (`controller_lead`), so one script serves every suite. The primitives follow §E.4: a top grasp lowers the hand onto the object
 and closes; a place lowers the held object onto the target and releases; push, open/close and turn
 are the hand-made interaction skills the library names (push through, pull back, rotate). The
 affordance of every skill is 1, as SayCan sets it for motion-planned skills.
@@ -38,7 +38,11 @@ class SayCan(Algorithm):
                                                            td["target_relative"].numpy(), step)
         scale = td["ee_scale"].numpy()
         action = np.zeros(self.action_dim)
-        action[:3] = move / scale[:3]
+        # A proportional step toward the goal: controllers that lag their target (Meta-World's
+        # mocap hand) overshoot when asked for the whole displacement each step.
+        action[:3] = self.cfg["gain"] * move / scale[:3]
+        if not move.any():   # hold still: bring a trailed target (a mocap, a persistent target) back to the hand
+            action[:3] = -td["controller_lead"].numpy() / scale[:3]
         if len(scale) > 3:
             action[3:6] = turn / scale[3:6]
         action[-1] = grip
@@ -52,10 +56,12 @@ class SayCan(Algorithm):
     def _grasp(self, obj, target, step):
         """Top grasp: lower the open hand onto the object's centre, close, lift."""
         cfg, phase = self.cfg, self.phase
+        # The estimate is the mean of the visible (upper) surface: close a little below it.
+        goal = obj - [0.0, 0.0, cfg["grasp_depth"]]
         if phase["name"] == "approach":
-            if np.linalg.norm(obj) < cfg["reach_tolerance"] or step - phase["since"] >= cfg["approach_steps"]:
+            if np.linalg.norm(goal) < cfg["reach_tolerance"] or step - phase["since"] >= cfg["approach_steps"]:
                 self._next("close", step)
-            return obj, np.zeros(3), OPEN
+            return goal, np.zeros(3), OPEN
         if phase["name"] == "close":
             if step - phase["since"] >= cfg["grip_steps"]:
                 self._next("lift", step)
@@ -112,7 +118,7 @@ class SayCan(Algorithm):
 
 
 def incompatibility(observation_spec, action_spec):
-    needed = {"stage_operator", "stage_steps", "object_relative", "target_relative", "ee_scale"}
+    needed = {"stage_operator", "stage_steps", "object_relative", "target_relative", "ee_scale", "controller_lead"}
     if not needed <= set(observation_spec.keys()):
         return "it scripts skills over PSL's estimates; run it with task.method=psl (and plan.prompt=skills)"
     return None

@@ -24,11 +24,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+import tasks  # noqa: F401  (first: it selects the headless renderer before anything imports mujoco)
 from bench.record import atomic_write
 
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
 OUT = Path("results/psl")
 TABLE = Path("results/tables/psl_sequencing.md")
+SCRIPTED_STAGE_HORIZON = 50
 
 
 def all_tasks() -> list[str]:
@@ -46,8 +48,10 @@ def _compose(*overrides):
 
 def make(task: str, *overrides):
     import algos
-    import tasks
-    cfg = _compose(f"task={task}", "task.method=psl", "task.obs=local_state", "algo=saycan", *overrides)
+    # The scripted skills take longer than PSL's 25 learner steps per stage (Meta-World's hand
+    # moves 1 cm per step): the stage horizon of the SayCan experiment (conf/experiment/psl_saycan).
+    cfg = _compose(f"task={task}", "task.method=psl", "task.obs=local_state", "algo=saycan",
+                   f"psl.stage_horizon={SCRIPTED_STAGE_HORIZON}", *overrides)
     env = tasks.make(cfg.task, seed=0)
     return env, algos.build(cfg.algo, env.observation_spec, env.action_spec)
 
@@ -129,7 +133,9 @@ def to_markdown(frame: pd.DataFrame) -> str:
              "conditions from vision vs the simulator's stage flags, per learner step of scripted "
              "rollouts (seq.mode=teleport). Planning: seq.mode=plan, through the suite's controller; "
              "contact-free = no robot contact with anything but what it holds while executing.", "",
-             frame.to_markdown(index=False)]
+             "| " + " | ".join(frame.columns) + " |", "|" + "---|" * len(frame.columns)]
+    lines += ["| " + " | ".join("" if pd.isna(v) else f"{v:g}" if isinstance(v, float) else str(v)
+                                for v in row) + " |" for row in frame.itertuples(index=False)]
     return "\n".join(lines) + "\n"
 
 
@@ -164,7 +170,7 @@ def main(argv=None) -> int:
     poses = pd.concat([old_poses[~old_poses["task"].isin(names)], pd.DataFrame(pose_rows)]).sort_values(["task", "seed"])
     atomic_write(summary_path, frame.to_csv(index=False))
     atomic_write(poses_path, poses.to_csv(index=False))
-    atomic_write(Path(TABLE), to_markdown(frame))
+    atomic_write(out.parent / "tables" / TABLE.name, to_markdown(frame))
     return 0
 
 

@@ -52,6 +52,7 @@ seq:
   approach_height: 0.08   # m above a grasp target's estimated centre
   place_height: 0.08      # m the held object hangs above a place target's estimated centre
   standoff: 0.08          # m from a push/open/turn part, on the robot's side
+  back_off: [1.0, 1.5, 2.0]   # those distances scaled by each in turn until a collision-free IK solution exists
   waypoint_step: 0.1      # rad between two waypoints the controller tracks (seq.mode=plan)
   steps_per_waypoint: 10
   waypoint_tolerance: 0.01   # m

@@ -187,6 +187,9 @@ class KitchenScene(Scene):
         return np.concatenate([np.clip(position_error / self.pos_step, -1, 1),
                                np.clip(rotation_error / self.rot_step, -1, 1), [gripper]])
 
+    def controller_lead(self) -> np.ndarray:
+        return self.target_pos - self.data.site_xpos[self.ee_site]
+
     def after_teleport(self) -> None:
         self.data.ctrl[ARM] = self.data.qpos[ARM]   # the position servos hold the new pose
         self.target_pos, self.target_quat = self._ee_pose()

@@ -90,6 +90,12 @@ class Scene:
         `rotation_error` (axis-angle, rad, world) as far as one step allows, gripper -1 open / +1 closed."""
         raise NotImplementedError
 
+    def controller_lead(self) -> np.ndarray:
+        """Where the suite's controller is already taking the end effector, relative to it (m,
+        world): the mocap or target that a hand trails; zero for a controller that starts from
+        the current pose each step (robosuite's OSC)."""
+        return np.zeros(3)
+
     def teleport(self, q: np.ndarray, carried: tuple[str, ...] = ()) -> None:
         """Set the arm to joints `q` (PSL's fast Sequencing mode); the free bodies in `carried`
         (a grasped object) keep their pose relative to the hand."""

@@ -75,6 +75,9 @@ class MetaWorldScene(Scene):
         # The hand's orientation is fixed by its mocap weld: only position and grip are commanded.
         return np.append(np.clip(position_error / self.sawyer.action_scale, -1, 1), gripper)
 
+    def controller_lead(self) -> np.ndarray:
+        return self.data.mocap_pos[0] - self.data.body("hand").xpos
+
     def after_teleport(self) -> None:
         # The mocap body drags the hand: put it where the hand now is, or the weld pulls it back.
         self.data.mocap_pos[0] = self.data.body("hand").xpos

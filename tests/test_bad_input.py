@@ -6,7 +6,7 @@ from tests.conftest import run_cli
 
 CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
-    "algo=nope": "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_linear, qlearning, random, sac",
+    "algo=nope": "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_linear, qlearning, random, sac, saycan",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
@@ -39,7 +39,7 @@ CASES = {
         + ", ".join(__import__("tasks.kitchen").kitchen.TASKS),
     "task=obstructed/base task.name=reach": "unknown obstructed task 'reach'; valid: lift, push, assembly",
     "task=robosuite/lift task.obs=depth":
-        "task robosuite/lift has no obs mode 'depth'; valid: state, wrist, fixed, wrist+fixed",
+        "task robosuite/lift has no obs mode 'depth'; valid: state, wrist, fixed, wrist+fixed, local_state",
     "task=kitchen/microwave task.obs=fixed task.fixed_cameras=[agentview]": "task kitchen/microwave has no "
         "camera 'agentview'; valid: wrist, overview, overview_right, left_cap, right_cap",
     "task=metaworld/hammer task.obs=wrist task.wrist_camera=eye": "task metaworld/hammer has no camera "
@@ -49,6 +49,17 @@ CASES = {
         "depth/segmentation; valid fixed cameras: robot0_robotview, frontview, birdview, agentview, sideview",
     "task=obstructed/lift task.segmentation=true": "task obstructed/lift: depth and segmentation come "
         "with pixels; valid with them: task.obs=wrist|fixed|wrist+fixed",
+    # Plan-Seq-Learn (task.method=psl) and its baseline
+    "task=robosuite/lift task.method=psl plan.source=oracle":
+        "unknown plan.source 'oracle'; valid: cached, llm",
+    "task=robosuite/lift task.method=psl psl.stage_horizon=0": "psl.stage_horizon must be an integer >= 1, got 0",
+    "task=robosuite/lift task.method=psl seq.mode=fly": "unknown seq.mode 'fly'; valid: teleport, plan",
+    "task=robosuite/lift task.method=e2e2": "unknown task.method 'e2e2'; valid: e2e, psl",
+    "task=robosuite/lift task.obs=local_state": "task robosuite/lift: task.obs=local_state is PSL's local "
+        "observation; valid with task.method=e2e: state, wrist, fixed, wrist+fixed",
+    "task=robosuite/lift algo=saycan": "algo=saycan cannot run task=robosuite/lift: it scripts skills over "
+        "PSL's estimates; run it with task.method=psl (and plan.prompt=skills); valid algos for this task: "
+        "ppo, ppo_linear, random, sac",
     "task=gym/base task.env_id=HalfCheetah-v9": "unknown gymnasium env 'HalfCheetah-v9'; valid "
         "MuJoCo ids: " + ", ".join(__import__("tasks.gym").gym.mujoco_env_ids()),
 }

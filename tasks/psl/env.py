@@ -140,27 +140,29 @@ class Sequencer:
         return self.scene.data.site_xpos[self.ee_site].copy()
 
     # ----------------------------------------------------------------------------- the target
-    def target_position(self, stage: plan_module.Stage, seen: Snapshot, held: str | None) -> np.ndarray | None:
+    def target_position(self, stage: plan_module.Stage, seen: Snapshot, held: str | None,
+                        back_off: float = 1.0) -> np.ndarray | None:
         """Where the end effector goes for a stage: above the object to grasp, above the target
-        region with the held object hanging over it, or beside the handle/knob to act on."""
+        region with the held object hanging over it, or beside the handle/knob to act on;
+        `back_off` scales the distance kept from the object (when the first pose collides)."""
         where = seen.position(stage.object)
         if where is None:
             return None
         seq = self.seq
         if stage.operator == "grasp":
-            return where + [0.0, 0.0, seq["approach_height"]]
+            return where + [0.0, 0.0, back_off * seq["approach_height"]]
         if stage.operator == "place":
             hanging = np.zeros(3)
             if held is not None:
                 carried = seen.position(held)
                 if carried is not None:
                     hanging = self.ee_position() - carried
-            return where + [0.0, 0.0, seq["place_height"]] + hanging
+            return where + [0.0, 0.0, back_off * seq["place_height"]] + hanging
         # push / open / close / turn: stand off from the part, on the robot's side of it.
         base = self.scene.data.xpos[self.robot_body_ids[0]]
         toward_robot = (base - where) * [1.0, 1.0, 0.0]
         toward_robot /= max(np.linalg.norm(toward_robot), 1e-9)
-        return where + seq["standoff"] * toward_robot
+        return where + back_off * seq["standoff"] * toward_robot
 
     # ------------------------------------------------------------------------------- the move
     def go_to(self, stage: plan_module.Stage, held: str | None, rng: np.random.Generator) -> dict:
@@ -171,7 +173,6 @@ class Sequencer:
         seen = self.snapshot()
         carried = [held] if held else []
         scene_points = self.perception.scene_points(seen.views, exclude=tuple(carried))
-        target = self.target_position(stage, seen, held)
         self.kinematics.sync(self.scene.data)
         self.kinematics.detach()
         if held:
@@ -180,7 +181,7 @@ class Sequencer:
                 self.kinematics.attach(held_points)
         times["perception_s"] = time.perf_counter() - clock
         out["times"] = times
-        if target is None:
+        if seen.position(stage.object) is None:
             out["reason"] = f"{stage.object!r} not seen"
             return out
         q_start = self.arm_q()
@@ -192,7 +193,11 @@ class Sequencer:
             return not checker.collides(centres, radii)
 
         clock = time.perf_counter()
-        q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng, valid=valid)
+        for back_off in self.seq["back_off"]:   # nearest first; farther if that pose collides
+            target = self.target_position(stage, seen, held, back_off)
+            q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng, valid=valid)
+            if q_goal is not None:
+                break
         times["ik_s"] = time.perf_counter() - clock
         if q_goal is None:
             out["reason"] = "no collision-free IK solution"
@@ -382,6 +387,7 @@ class PSLEnv(ManipulationEnv):
                                  [1e-3 / max(abs(scene.arm_action(np.zeros(3), e, 0.0)[3 + i]), 1e-12)
                                   for i, e in enumerate(unit) if len(scene.action_low) > 4])
         specs["ee_scale"] = Unbounded(shape=self.ee_scale.shape, dtype=torch.float32)
+        specs["controller_lead"] = Unbounded(shape=(3,), dtype=torch.float32)
         if self.local_state:
             size = len(scene.proprio()) + 3 + 3 + len(OPERATORS)
             specs["observation"] = Unbounded(shape=(size,), dtype=torch.float32)
@@ -476,6 +482,7 @@ class PSLEnv(ManipulationEnv):
         td["object_relative"] = torch.as_tensor(estimates["object"], dtype=torch.float32)
         td["target_relative"] = torch.as_tensor(estimates["target"], dtype=torch.float32)
         td["ee_scale"] = torch.as_tensor(self.ee_scale, dtype=torch.float32)
+        td["controller_lead"] = torch.as_tensor(self.scene.controller_lead(), dtype=torch.float32)
         if self.local_state:
             operator = np.eye(len(OPERATORS))[estimates["operator"]]
             td["observation"] = torch.as_tensor(np.concatenate([self.scene.proprio(), estimates["object"],
