@@ -105,7 +105,7 @@ class RobosuiteScene(Scene):
             # A hard reset rebuilds the model, which the renderer holds; the soft one re-samples
             # the same placements without that.
             hard_reset=False, has_renderer=False, has_offscreen_renderer=False, use_camera_obs=False,
-            use_object_obs=True, **kwargs)
+            use_object_obs=True, seed=0, **kwargs)   # seeded: the first reset (in make) sets references too
         self.model, self.data = self.env.sim.model._model, self.env.sim.data._data
         low, high = self.env.action_spec
         self.action_low, self.action_high = low.astype(np.float64), high.astype(np.float64)

@@ -193,6 +193,7 @@ class Sequencer:
             return not checker.collides(centres, radii)
 
         clock = time.perf_counter()
+        q_goal = None
         for back_off in self.seq["back_off"]:   # nearest first; farther if that pose collides
             target = self.target_position(stage, seen, held, back_off)
             q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng, valid=valid)

@@ -1,0 +1,130 @@
+"""The PSL env (task.method=psl): specs, the Sequencing hand-off, stage checks from vision, both
+execution modes, failures recorded in the episode, determinism and mid-episode resume, and the
+SayCan baseline solving a task end to end through it."""
+import numpy as np
+import pytest
+import torch
+from torchrl.envs.utils import check_env_specs
+
+import algos
+import tasks
+from tests.conftest import compose_cfg, run_cli
+from tests.test_psl_plan import endpoint, no_proxy  # noqa: F401  (fixtures: a fake LLM endpoint)
+
+PSL = ("task.method=psl", "task.obs=local_state")
+
+
+def make(task, *overrides, seed=0):
+    cfg = compose_cfg(f"task={task}", *PSL, "algo=saycan", *overrides)
+    env = tasks.make(cfg.task, seed=seed)
+    return env, algos.build(cfg.algo, env.observation_spec, env.action_spec)
+
+
+def episode(env, policy, limit=200):
+    td, steps = env.reset(), []
+    for _ in range(limit):
+        td = env.step(policy.act(td, explore=False))["next"]
+        steps.append(td.clone())   # the next act() writes its action into td
+        if td["done"].item():
+            break
+    return torch.stack(steps)
+
+
+@pytest.mark.parametrize("obs", ["local_state", "wrist"])
+def test_specs_hold_in_both_local_observations(obs):
+    cfg = compose_cfg("task=robosuite/lift", "task.method=psl", f"task.obs={obs}")
+    env = tasks.make(cfg.task, seed=0)
+    check_env_specs(env)
+    td = env.reset()
+    key = "observation" if obs == "local_state" else "pixels"
+    assert key in td.keys() and td["stage_index"].item() == 0 and td["stages_reached"].item() == 1
+
+
+def test_sequencing_puts_the_hand_above_the_object_from_vision():
+    env, _ = make("robosuite/lift")
+    td = env.reset()
+    cube = env.scene.data.body("cube_main").xpos
+    hand = env.sequencer.ee_position()
+    assert np.linalg.norm(hand[:2] - cube[:2]) < 0.03                       # over it, from vision
+    assert 0.04 < hand[2] - cube[2] < 0.12                                  # approach_height above
+    # local_state carries the estimate relative to the hand; it agrees with the truth within 3 cm
+    assert np.linalg.norm(td["object_relative"].numpy() - (cube - hand)) < 0.03
+
+
+def test_teleport_and_plan_modes_end_at_the_same_stage_region():
+    ends = {}
+    for mode in ("teleport", "plan"):
+        env, _ = make("robosuite/lift", f"seq.mode={mode}")
+        td = env.reset()
+        assert env.last_sequencing["ok"], env.last_sequencing
+        ends[mode] = env.sequencer.ee_position()
+        assert (td["seq_steps"].item() > 0) == (mode == "plan")
+    assert np.linalg.norm(ends["teleport"] - ends["plan"]) < 0.02
+
+
+def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
+    env, saycan = make("robosuite/lift", "plan.prompt=skills", "psl.stage_horizon=50")   # as psl_saycan
+    steps = episode(env, saycan)
+    last = steps[-1]
+    assert last["success"].item() and last["terminated"].item()
+    assert last["stages_completed"].item() == 1 and last["seq_failed"].item() == 0
+    assert last["learner_steps"].item() == len(steps) <= 50
+
+
+def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
+    env, saycan = make("robosuite/lift", "seq.back_off=[]")   # no target pose to try: no IK solution
+    td = env.reset()
+    assert not td["done"].item()
+    assert "IK" in env.last_sequencing["reason"]
+    td = env.step(saycan.act(td, explore=False))["next"]
+    assert td["done"].item() and td["truncated"].item() and not td["terminated"].item()
+    assert td["seq_failed"].item() == 1 and td["stages_reached"].item() == 0
+
+
+def test_a_planning_failure_never_crashes_a_run(tmp_path):
+    run = tmp_path / "run"
+    result = run_cli("bench.train", "task=robosuite/lift", *PSL, "algo=saycan", "seq.back_off=[]",
+                     "budget=smoke", "budget.eval_episodes=1", "progress=false", f"hydra.run.dir={run}")
+    assert result.returncode == 0, result.stderr
+    row = (run / "eval.csv").read_text().splitlines()
+    values = dict(zip(row[0].split(","), row[-1].split(",")))
+    assert float(values["seq_failed"]) == 1.0 and float(values["success_rate"]) == 0.0
+
+
+def test_same_seed_same_episode_and_resume_mid_episode_replays():
+    env, saycan = make("robosuite/lift")
+    first = episode(env, saycan)
+    again, saycan2 = make("robosuite/lift")
+    assert torch.equal(first["observation"], episode(again, saycan2)["observation"])
+    # Resume: save after 5 learner steps, run on; restore into a fresh env: the same steps follow.
+    env, saycan = make("robosuite/lift")
+    td = env.reset()
+    for _ in range(5):
+        td = env.step(saycan.act(td, explore=False))["next"]
+    state, phase = env.get_state(), dict(saycan.phase)
+    rest = [env.step(saycan.act(td, explore=False))["next"]]
+    fresh, scripted = make("robosuite/lift")
+    fresh.set_state(state)
+    scripted.phase = phase
+    replay = fresh.step(scripted.act(td, explore=False))["next"]
+    assert torch.equal(rest[0]["observation"], replay["observation"])
+
+
+def test_corrupt_plan_is_used_and_recorded():
+    cfg = compose_cfg("task=metaworld/hammer", *PSL, "plan.corrupt=swap")
+    env = tasks.make(cfg.task, seed=0)
+    assert [s.operator for s in env.plan] == ["push", "grasp"]      # §G: grasp the hammer, push the nail
+    assert cfg.plan.corrupt == "swap"   # the run's config.yaml holds it (the record's resolved config)
+
+
+def test_an_llm_plan_naming_only_absent_objects_is_one_line_exit_2(endpoint, tmp_path, monkeypatch):  # noqa: F811
+    server, _ = endpoint
+    server.reply_text[0] = '[("purple elephant", "grasp")]'
+    url = f"http://127.0.0.1:{server.server_address[1]}/v1"
+    result = run_cli("bench.train", "task=robosuite/lift", *PSL, "plan.source=llm", f"plan.llm.url={url}",
+                     "plan.llm.api_key_env=TEST_PLAN_KEY", f"plan.llm.cache_dir={tmp_path / 'plans'}",
+                     f"hydra.run.dir={tmp_path / 'run'}")
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "purple elephant" in lines[0] and "Traceback" not in result.stderr
+    assert not (tmp_path / "run").exists()
