@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-import tasks  # noqa: F401  (first: it selects the headless renderer before anything imports mujoco)
+import tasks
 from bench.record import atomic_write
 
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
@@ -128,11 +128,11 @@ def summarise(task: str, poses: list[dict], teleport: dict, planned: dict) -> di
 
 def to_markdown(frame: pd.DataFrame) -> str:
     lines = ["# PSL Sequencing module, measured (`python -m bench.psl_checks`)", "",
-             "Pose error: estimated (mean of the object's points from the two calibrated views) vs the "
-             "object's true centre of mass, over seeded resets. Stage checks: PSL's termination "
-             "conditions from vision vs the simulator's stage flags, per learner step of scripted "
-             "rollouts (seq.mode=teleport). Planning: seq.mode=plan, through the suite's controller; "
-             "contact-free = no robot contact with anything but what it holds while executing.", "",
+             ("Pose error: estimated (mean of the object's points from the two calibrated views) vs the "
+              "object's true centre of mass, over seeded resets. Stage checks: PSL's termination "
+              "conditions from vision vs the simulator's stage flags, per learner step of scripted "
+              "rollouts (seq.mode=teleport). Planning: seq.mode=plan, through the suite's controller; "
+              "contact-free = no robot contact with anything but what it holds while executing."), "",
              "| " + " | ".join(frame.columns) + " |", "|" + "---|" * len(frame.columns)]
     lines += ["| " + " | ".join("" if pd.isna(v) else f"{v:g}" if isinstance(v, float) else str(v)
                                 for v in row) + " |" for row in frame.itertuples(index=False)]

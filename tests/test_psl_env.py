@@ -37,7 +37,7 @@ def test_specs_hold_in_both_local_observations(obs):
     check_env_specs(env)
     td = env.reset()
     key = "observation" if obs == "local_state" else "pixels"
-    assert key in td.keys() and td["stage_index"].item() == 0 and td["stages_reached"].item() == 1
+    assert key in td and td["stage_index"].item() == 0 and td["stages_reached"].item() == 1
 
 
 def test_sequencing_puts_the_hand_above_the_object_from_vision():
