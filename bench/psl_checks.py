@@ -156,21 +156,19 @@ def main(argv=None) -> int:
     summary_path, poses_path = out / "sequencing.csv", out / "poses.csv"
     old_rows = pd.read_csv(summary_path) if summary_path.exists() else pd.DataFrame(columns=["task"])
     old_poses = pd.read_csv(poses_path) if poses_path.exists() else pd.DataFrame(columns=["task"])
-    rows, pose_rows = [], []
-    for task in names:
+    for task in names:   # each task's rows are written as soon as they are measured
         env, algo = make(task, "seq.mode=teleport")
         poses = measure_poses(env, task, args.resets)
         teleport = rollouts(env, algo, args.episodes)
         env, algo = make(task, "seq.mode=plan")
         planned = rollouts(env, algo, args.episodes)
-        rows.append(summarise(task, poses, teleport, planned))
-        pose_rows += poses
-        print(pd.DataFrame(rows[-1:]).to_string(index=False), flush=True)
-    frame = pd.concat([old_rows[~old_rows["task"].isin(names)], pd.DataFrame(rows)]).sort_values("task")
-    poses = pd.concat([old_poses[~old_poses["task"].isin(names)], pd.DataFrame(pose_rows)]).sort_values(["task", "seed"])
-    atomic_write(summary_path, frame.to_csv(index=False))
-    atomic_write(poses_path, poses.to_csv(index=False))
-    atomic_write(out.parent / "tables" / TABLE.name, to_markdown(frame))
+        row = pd.DataFrame([summarise(task, poses, teleport, planned)])
+        print(row.to_string(index=False), flush=True)
+        old_rows = pd.concat([old_rows[old_rows["task"] != task], row]).sort_values("task")
+        old_poses = pd.concat([old_poses[old_poses["task"] != task], pd.DataFrame(poses)])
+        atomic_write(summary_path, old_rows.to_csv(index=False))
+        atomic_write(poses_path, old_poses.sort_values(["task", "seed"]).to_csv(index=False))
+        atomic_write(out.parent / "tables" / TABLE.name, to_markdown(old_rows))
     return 0
 
 

@@ -128,3 +128,17 @@ def test_an_llm_plan_naming_only_absent_objects_is_one_line_exit_2(endpoint, tmp
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "purple elephant" in lines[0] and "Traceback" not in result.stderr
     assert not (tmp_path / "run").exists()
+
+
+def test_a_part_of_a_body_is_its_geoms_near_the_part_site():
+    """The microwave's handle is geoms of the door's body: `part` keeps the ones around its site."""
+    from tasks.psl.plans import load
+    from tasks.psl.sequencing import object_geoms
+    env = tasks.make(compose_cfg("task=kitchen/microwave").task, seed=0)
+    model = env.scene.model
+    handle = load("kitchen")["tasks"]["microwave"]["objects"]["microwave door handle"]
+    door = object_geoms(model, {"bodies": handle["bodies"]})
+    part = object_geoms(model, handle)
+    assert set(part) < set(door) and part
+    site = env.scene.data.site_xpos[model.site(handle["part"]["site"]).id]
+    assert all(np.linalg.norm(env.scene.data.geom_xpos[g] - site) < 0.15 for g in part)
