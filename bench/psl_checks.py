@@ -1,7 +1,7 @@
 """How well PSL's Plan and Sequencing modules work on each manipulation task, measured:
 
 - pose estimation: the estimated position of every plan object (mean of its points, §D.2)
-  against its true centre of mass, over `--resets` seeded resets;
+  against the centre of its geoms, over `--resets` seeded resets;
 - stage termination from vision (§D.3.1) against the simulator's own stage flags, step by step,
   over scripted rollouts (the SayCan primitives of algos/saycan.py acting on §G's plan);
 - motion planning through the suite's controller (`seq.mode=plan`): IK found, path found,
@@ -56,14 +56,14 @@ def make(task: str, *overrides):
     return env, algos.build(cfg.algo, env.observation_spec, env.action_spec)
 
 
-def true_centre(scene, bodies: list[str]) -> np.ndarray:
-    """An object's centre of mass (the mean of its bodies' positions if it has no mass)."""
+def true_centre(scene, grounding: dict) -> np.ndarray:
+    """Where an object truly is: the centre of the geoms the segmenter labels as it (a part's
+    only, e.g. a handle), each weighted by the volume of its bounding box."""
+    from tasks.psl.sequencing import object_geoms
     model, data = scene.model, scene.data
-    ids = [model.body(name).id for name in bodies]
-    mass = model.body_mass[ids]
-    if mass.sum() <= 0:
-        return data.xpos[ids].mean(axis=0)
-    return (mass[:, None] * data.xipos[ids]).sum(axis=0) / mass.sum()
+    geoms = [g for g in object_geoms(model, grounding) if model.geom_group[g] <= 2]   # the drawn ones
+    volume = np.maximum(np.prod(2 * model.geom_size[geoms], axis=1), 1e-9)
+    return (volume[:, None] * data.geom_xpos[geoms]).sum(axis=0) / volume.sum()
 
 
 def measure_poses(env, task: str, resets: int) -> list[dict]:
@@ -74,7 +74,7 @@ def measure_poses(env, task: str, resets: int) -> list[dict]:
         seen = env.sequencer.snapshot()
         for label in labels:
             estimate = seen.position(label)
-            truth = true_centre(env.scene, env.grounding[label]["bodies"])
+            truth = true_centre(env.scene, env.grounding[label])
             error = np.nan if estimate is None else 1000 * float(np.linalg.norm(estimate - truth))
             rows.append({"task": task, "object": label, "seed": seed, "points": len(seen.points(label)),
                          "error_mm": round(error, 2)})
@@ -129,7 +129,7 @@ def summarise(task: str, poses: list[dict], teleport: dict, planned: dict) -> di
 def to_markdown(frame: pd.DataFrame) -> str:
     lines = ["# PSL Sequencing module, measured (`python -m bench.psl_checks`)", "",
              ("Pose error: estimated (mean of the object's points from the two calibrated views) vs the "
-              "object's true centre of mass, over seeded resets. Stage checks: PSL's termination "
+              "centre of the object's geoms (bounding-box volume weighted; a part's geoms only), over seeded resets. Stage checks: PSL's termination "
               "conditions from vision vs the simulator's stage flags, per learner step of scripted "
               "rollouts (seq.mode=teleport). Planning: seq.mode=plan, through the suite's controller; "
               "contact-free = no robot contact with anything but what it holds while executing."), "",

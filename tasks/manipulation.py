@@ -307,6 +307,11 @@ class ManipulationEnv(EnvBase):
                 out[f"segmentation_{camera}"] = torch.from_numpy(self.cameras.segmentation(camera))
         return TensorDict(out, batch_size=[])
 
+    def close(self, *, raise_if_closed: bool = True):
+        if self.cameras is not None:   # renderers hold GL contexts and a model each: free them now
+            self.cameras.close()
+        super().close(raise_if_closed=raise_if_closed)
+
     def get_state(self) -> dict:
         return {"rng": self.rng.bit_generator.state, "episode": dict(vars(self.ep)), "scene": self.scene.get_state()}
 

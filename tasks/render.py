@@ -166,6 +166,7 @@ class Cameras:
             if renderer is not None:
                 renderer.close()
         self._rgb = self._depth = self._segmentation = None
+        atexit.unregister(self.close)   # the exit hook holds this object (and its model) alive
 
 
 def descends(model, body: int, ancestor: int) -> bool:

@@ -40,6 +40,9 @@ PAIRS += [(f"{task} task.horizon=50 task.obs=wrist+fixed", "drqv2") for task in 
 PAIRS += [(f"{task} task.horizon=50", algo) for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3",
                                                          "obstructed/push")
           for algo in options("algo") if algo not in ("sac", "drqv2") and _can_act(task, algo)]
+# PSL's env under its learners: SAC on the local state, DrQ-v2 on the wrist camera (PSL's own).
+PAIRS += [("robosuite/lift task.method=psl task.obs=local_state", "sac"),
+          ("metaworld/assembly task.method=psl task.obs=wrist", "drqv2")]
 
 
 def train(run_dir: Path, *overrides, timeout=600):

@@ -141,6 +141,10 @@ class PSLEnv(ManipulationEnv):
         for key, spec in specs.items():
             self.observation_spec[key] = spec
 
+    def close(self, *, raise_if_closed: bool = True):
+        self.sequencer.cameras.close()
+        super().close(raise_if_closed=raise_if_closed)
+
     # --------------------------------------------------------------------------- the episode
     def _reset(self, tensordict=None, **kwargs):
         self.scene.reset(int(self.rng.integers(2**31)))
