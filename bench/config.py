@@ -6,6 +6,7 @@ combination of a sweep is composed and checked first, so a bad sweep starts no r
 """
 from __future__ import annotations
 
+import gc
 import itertools
 from pathlib import Path
 
@@ -49,6 +50,8 @@ def _task_specs(task_cfg):
         env = tasks.make(task_cfg, seed=0)
         _spec_cache[key] = (env.observation_spec, env.action_spec)
         env.close()
+        del env
+        gc.collect()   # an env's simulator sits in reference cycles: free it before the next is built
     return _spec_cache[key]
 
 

@@ -1,3 +1,4 @@
+import gc
 import os
 import subprocess
 import sys
@@ -26,3 +27,11 @@ def compose_cfg(*overrides):
 @pytest.fixture
 def cli():
     return run_cli
+
+
+@pytest.fixture(autouse=True)
+def free_simulators():
+    """Envs hold their simulators and renderers in reference cycles, which Python's collector
+    frees only when Python objects pile up: collect after each test, so memory stays flat."""
+    yield
+    gc.collect()
