@@ -55,11 +55,12 @@ CASES = {
     "task=robosuite/lift task.method=psl psl.stage_horizon=0": "psl.stage_horizon must be an integer >= 1, got 0",
     "task=robosuite/lift task.method=psl seq.mode=fly": "unknown seq.mode 'fly'; valid: teleport, plan",
     "task=robosuite/lift task.method=e2e2": "unknown task.method 'e2e2'; valid: e2e, psl",
-    "task=robosuite/lift task.obs=local_state": "task robosuite/lift: task.obs=local_state is PSL's local "
-        "observation; valid with task.method=e2e: state, wrist, fixed, wrist+fixed",
-    "task=robosuite/lift algo=saycan": "algo=saycan cannot run task=robosuite/lift: it scripts skills over "
-        "PSL's estimates; run it with task.method=psl (and plan.prompt=skills); valid algos for this task: "
-        "ppo, ppo_linear, random, sac",
+    "task=robosuite/lift task.obs=local_state": ("task robosuite/lift: task.obs=local_state is PSL's local "
+                                                  "observation; valid with task.method=e2e: state, wrist, "
+                                                  "fixed, wrist+fixed"),
+    "task=robosuite/lift algo=saycan": ("algo=saycan cannot run task=robosuite/lift: it scripts skills over "
+                                        "PSL's estimates; run it with task.method=psl (and plan.prompt=skills); "
+                                        "valid algos for this task: ppo, ppo_linear, random, sac"),
     "task=gym/base task.env_id=HalfCheetah-v9": "unknown gymnasium env 'HalfCheetah-v9'; valid "
         "MuJoCo ids: " + ", ".join(__import__("tasks.gym").gym.mujoco_env_ids()),
 }
