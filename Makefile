@@ -1,6 +1,6 @@
 # make demo: create .venv, install the pinned stack, train the default job (UR10 reach, DQN,
 #            budget=cpu), print its leaderboard row and write its learning-curve plot.
-# make test: create .venv, install the pinned stack, run the test suite (smoke budgets).
+# make test: create .venv, install the pinned stack, lint (ruff), run the test suite (smoke budgets).
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -23,6 +23,7 @@ demo: $(STAMP)
 	$(PY) -m bench.plots --records $(DEMO_RUNS) --out plots
 
 test: $(STAMP)
+	$(VENV)/bin/ruff check .
 	MUJOCO_GL=egl $(PY) -m pytest
 
 # Regenerate every committed result from the committed records (no training).

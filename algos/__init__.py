@@ -1,11 +1,20 @@
 """TorchRL algorithms, one module per algorithm, behind one small interface.
 
-A module exposes `build(cfg, observation_spec, action_spec, workdir) -> Algorithm` (specs of one
-env, also under vectorised collection; `workdir`:
-the run directory, for what an algorithm keeps on disk, e.g. DrQ-v2's frame replay) and
-`incompatibility(observation_spec, action_spec) -> str | None` (why it cannot act in these spaces).
-On-policy vs off-policy, replay, schedules: all the algorithm's business, not the runner's.
-`VECTOR_ENVS = True` in a module says it can learn from a [num_envs, time] batch (num_envs > 1).
+A module (registered in `ALGOS`) exposes what the runner and the config check use:
+    build(cfg, observation_spec, action_spec, workdir, pretrained) -> Algorithm
+        specs of one env (also under vectorised collection); `workdir`: the run directory, for
+        what an algorithm keeps on disk (DrQ-v2's frame replay); `pretrained`: for each role in
+        PRETRAINED, a function that builds the frozen policy of a finished run (`bench.pretrained`;
+        called where the level is built, so the run's random stream is the same), or {}.
+    incompatibility(observation_spec, action_spec) -> str | None
+        why it cannot act in these spaces (None: it can); the config check lists those that can.
+    check(cfg)                  optional: reject bad settings (AlgoConfigError) before a run.
+    VECTOR_ENVS = True          optional: it learns from a [num_envs, time] batch (num_envs > 1).
+    PRETRAINED = {role: task}   optional: the finished runs it needs (`algo.<role>`: run folder)
+                                and the task each must have trained on.
+The `Algorithm` it builds: `act`, `update`, `state_dict` / `load_state_dict`, and the class
+fields `frames_per_batch`, `updates`, `learns` (below). On-policy vs off-policy, replay,
+schedules: all the algorithm's business, not the runner's.
 """
 from __future__ import annotations
 
@@ -28,7 +37,9 @@ class AlgoConfigError(ValueError):
 class Algorithm:
     """What the runner drives: act, learn from collected frames, save and restore."""
 
-    frames_per_batch: int = 1  # frames the runner collects between two calls to `update`
+    # Transitions the runner collects between two calls to `update`, over all envs of a batch
+    # (TorchRL's collector calls them frames; in run records, frames are env steps x action repeat).
+    frames_per_batch: int = 1
     updates: int = 0           # learner updates so far (gradient steps, or table updates)
     learns: bool = True        # False for a scripted policy: its record is one evaluation
 
@@ -52,11 +63,14 @@ def module(name: str):
     return importlib.import_module(ALGOS[name])
 
 
-def build(cfg, observation_spec, action_spec, workdir=None) -> Algorithm:
+def build(cfg, observation_spec, action_spec, workdir=None, pretrained=None) -> Algorithm:
     mod = module(cfg["name"])
     reason = mod.incompatibility(observation_spec, action_spec)
     if reason:
         raise AlgoConfigError(f"algo {cfg['name']} cannot run this task: {reason}")
+    if hasattr(mod, "PRETRAINED"):
+        return mod.build(cfg, observation_spec, action_spec, workdir=workdir,
+                         pretrained=pretrained or {})
     return mod.build(cfg, observation_spec, action_spec, workdir=workdir)
 
 
@@ -67,6 +81,12 @@ def discrete_actions(action_spec) -> str | None:
     kind = "discrete" if isinstance(action_spec, Categorical) else "continuous"
     return f"it needs one discrete action; this task's actions are {kind}, shape " \
            f"{tuple(action_spec.shape)}"
+
+
+def load_optimizers(optimizers: dict, states: dict) -> None:
+    """Restore each named optimizer from a checkpoint's `{name: state_dict}`."""
+    for name, optimizer in optimizers.items():
+        optimizer.load_state_dict(states[name])
 
 
 def episodes_ended(batch: TensorDictBase) -> int:

@@ -26,14 +26,16 @@ class DQN(Algorithm):
                     activation_class=torch.nn.ReLU)
         self.actor = QValueActor(TensorDictModule(q_net, in_keys=["observation"],
                                                   out_keys=["action_value"]), spec=action_spec)
-        self.exploration = EGreedyModule(action_spec, eps_init=cfg["eps_init"], eps_end=cfg["eps_min"])
+        self.exploration = EGreedyModule(action_spec, eps_init=cfg["eps_init"],
+                                         eps_end=cfg["eps_min"])
         self.explore_policy = TensorDictSequential(self.actor, self.exploration)
 
         self.loss = DQNLoss(self.actor, loss_function="l2", delay_value=True,
                             double_dqn=bool(cfg["double_dqn"]), action_space=action_spec)
         self.loss.make_value_estimator(gamma=float(cfg["gamma"]))
-        self.target_update = (HardUpdate(self.loss, value_network_update_interval=cfg["target_update"])
-                              if cfg["target_update"] >= 1 else SoftUpdate(self.loss, tau=cfg["target_update"]))
+        self.target_update = (
+            HardUpdate(self.loss, value_network_update_interval=cfg["target_update"])
+            if cfg["target_update"] >= 1 else SoftUpdate(self.loss, tau=cfg["target_update"]))
         self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=cfg["lr"])
         self.replay = ReplayBuffer(storage=LazyTensorStorage(int(cfg["buffer_size"])),
                                    batch_size=int(cfg["batch_size"]))
@@ -73,7 +75,8 @@ class DQN(Algorithm):
 
     def state_dict(self):
         return {"loss": self.loss.state_dict(), "optimizer": self.optimizer.state_dict(),
-                "replay": self.replay.state_dict(), "target_update": self.target_update.state_dict(),
+                "replay": self.replay.state_dict(),
+                "target_update": self.target_update.state_dict(),
                 "counters": (self.eps, self.episodes, self.updates, self._update_credit)}
 
     def load_state_dict(self, state):
@@ -86,7 +89,7 @@ class DQN(Algorithm):
 
 
 def incompatibility(observation_spec, action_spec):
-    if "observation" not in observation_spec.keys():
+    if "observation" not in observation_spec:
         return "it reads a flat `observation` vector, which the task does not provide"
     return discrete_actions(action_spec)
 

@@ -26,11 +26,12 @@ from torch import nn
 from torch.nn import functional as F
 from torchrl.data import Bounded
 
-from algos import Algorithm
+from algos import Algorithm, load_optimizers
 
 
 def stddev_schedule(spec: str | float, step: int) -> float:
-    """The official schedule strings: a constant, or `linear(init, final, duration)` in agent steps."""
+    """The official schedule strings: a constant, or `linear(init, final, duration)` in agent
+    steps."""
     try:
         return float(spec)
     except ValueError:
@@ -178,7 +179,8 @@ class FrameReplay:
     def __init__(self, directory: Path, capacity: int, frame_shape, action_dim: int,
                  frame_stack: int, nstep: int, gamma: float):
         directory.mkdir(parents=True, exist_ok=True)
-        self.capacity, self.frame_stack, self.nstep, self.gamma = capacity, frame_stack, nstep, gamma
+        self.capacity, self.frame_stack, self.nstep, self.gamma = (capacity, frame_stack, nstep,
+                                                                   gamma)
         self.size = 0  # positions written so far (absolute)
         mode = "r+" if (directory / "frames.u8").exists() else "w+"
 
@@ -201,14 +203,16 @@ class FrameReplay:
     def _write(self, frame, action, reward, discount):
         row = self.size % self.capacity
         self.frames[row], self.actions[row] = frame, action
-        self.rewards[row], self.discounts[row], self.starts[row] = reward, discount, self._episode_start
+        self.rewards[row], self.discounts[row], self.starts[row] = (reward, discount,
+                                                                    self._episode_start)
         self.size += 1
 
     def __len__(self):
         return min(self.size, self.capacity)
 
     def _stack(self, positions: np.ndarray) -> np.ndarray:
-        """[B, frame_stack * C, H, W]: each episode's first frame repeats before it (as reset does)."""
+        """[B, frame_stack * C, H, W]: each episode's first frame repeats before it (as reset
+        does)."""
         oldest = max(0, self.size - self.capacity)
         floor = np.maximum(self.starts[positions % self.capacity], oldest)
         offsets = np.arange(self.frame_stack - 1, -1, -1)
@@ -240,7 +244,8 @@ class FrameReplay:
             live = in_reach[:, k]
             reward += live * discount * self.rewards[rows]
             discount = np.where(live, discount * self.gamma * self.discounts[rows], discount)
-        return (torch.from_numpy(self._stack(t)), torch.from_numpy(self.actions[(t + 1) % self.capacity]),
+        return (torch.from_numpy(self._stack(t)),
+                torch.from_numpy(self.actions[(t + 1) % self.capacity]),
                 torch.from_numpy(reward)[:, None], torch.from_numpy(discount)[:, None],
                 torch.from_numpy(self._stack(last)))
 
@@ -267,7 +272,8 @@ class DrQV2(Algorithm):
         self.low = action_spec.space.low.to(self.device)
         self.high = action_spec.space.high.to(self.device)
 
-        self.encoder = Encoder(channels, image_size).to(self.device, memory_format=torch.channels_last)
+        self.encoder = Encoder(channels, image_size).to(self.device,
+                                                        memory_format=torch.channels_last)
         repr_dim = self.encoder.repr_dim
         sizes = (repr_dim, action_dim, int(cfg["feature_dim"]), int(cfg["hidden_dim"]))
         self.actor, self.critic = Actor(*sizes).to(self.device), Critic(*sizes).to(self.device)
@@ -280,15 +286,16 @@ class DrQV2(Algorithm):
         self.autocast_dtype = {"bf16": torch.bfloat16, "fp32": None}[cfg["precision"]]
         self.batch_size, self.pad = int(cfg["batch_size"]), int(cfg["augment_pad"])
         self.gamma, self.tau = float(cfg["gamma"]), float(cfg["critic_target_tau"])
-        self.update_every, self.stddev_clip = int(cfg["update_every_steps"]), float(cfg["stddev_clip"])
+        self.update_every, self.stddev_clip = (int(cfg["update_every_steps"]),
+                                               float(cfg["stddev_clip"]))
         self.schedule, self.num_expl_steps = cfg["stddev_schedule"], int(cfg["num_expl_steps"])
         self.seed_steps = int(cfg["num_seed_frames"]) // int(cfg["action_repeat"])
         self.frames_per_batch = self.update_every  # one update per `update_every` agent steps
 
         replay_dir = (Path(workdir) if workdir else Path(cfg["replay_dir"])) / "replay"
         self.replay = FrameReplay(replay_dir, int(cfg["buffer_size"]),
-                                  (channels // self.frame_stack, image_size, image_size), action_dim,
-                                  self.frame_stack, int(cfg["nstep"]), self.gamma)
+                                  (channels // self.frame_stack, image_size, image_size),
+                                  action_dim, self.frame_stack, int(cfg["nstep"]), self.gamma)
         self.steps, self.updates, self._episode_open = 0, 0, False
 
     # --- acting -----------------------------------------------------------------------------
@@ -346,7 +353,8 @@ class DrQV2(Algorithm):
             features = self.encoder(obs)
             with torch.no_grad():
                 next_features = self.encoder(next_obs)
-                next_action = truncated_normal_sample(self.actor(next_features), std, self.stddev_clip)
+                next_action = truncated_normal_sample(self.actor(next_features), std,
+                                                      self.stddev_clip)
                 target_q1, target_q2 = self.critic_target(next_features, next_action)
                 target_q = reward + discount * torch.min(target_q1, target_q2)
             q1, q2 = self.critic(features, action)
@@ -370,7 +378,8 @@ class DrQV2(Algorithm):
         with torch.no_grad():
             for param, target in zip(self.critic.parameters(), self.critic_target.parameters()):
                 target.lerp_(param, self.tau)
-        return {"critic_loss": float(critic_loss.detach()), "actor_loss": float(actor_loss.detach()),
+        return {"critic_loss": float(critic_loss.detach()),
+                "actor_loss": float(actor_loss.detach()),
                 "critic_q": float(q1.detach().mean()), "target_q": float(target_q.mean()),
                 "stddev": std}
 
@@ -385,14 +394,13 @@ class DrQV2(Algorithm):
     def load_state_dict(self, state):
         for name, net_state in state["nets"].items():
             getattr(self, name).load_state_dict(net_state)
-        for name, optimizer in self.optimizers.items():
-            optimizer.load_state_dict(state["optimizers"][name])
+        load_optimizers(self.optimizers, state["optimizers"])
         self.replay.load_state_dict(state["replay"])
         self.steps, self.updates, self._episode_open = state["counters"]
 
 
 def incompatibility(observation_spec, action_spec):
-    if "pixels" not in observation_spec.keys():
+    if "pixels" not in observation_spec:
         return "it learns from pixels (`pixels`, frames stacked on channels); use task.obs=fixed " \
                "or another pixel mode"
     if not isinstance(action_spec, Bounded) or not math.prod(action_spec.shape) \

@@ -5,15 +5,20 @@ minibatches of each collected batch. `obs_norm: true` standardises observations 
 statistics of every batch learned from, as most PPO implementations do for MuJoCo; `reward_clip: c`
 learns from rewards clipped to [-c, c] (Mnih et al. 2015), so that rare large terminal rewards do
 not drown a small dense one in the critic's error (the run still reports the task's rewards).
-Continuous actions use a Gaussian head, tanh-squashed into the action bounds (`policy_output: tanh`) or unsquashed and clipped by the env (`linear`; the
-whole-body thesis compares both); discrete actions use a categorical head.
+Continuous actions use a Gaussian head, tanh-squashed into the action bounds
+(`policy_output: tanh`) or unsquashed and clipped by the env (`linear`; the whole-body thesis
+compares both); discrete actions use a categorical head.
 """
 from __future__ import annotations
 
 import torch
 from tensordict import TensorDict, TensorDictBase
-from tensordict.nn import InteractionType, NormalParamExtractor, TensorDictModule
-from tensordict.nn import set_interaction_type
+from tensordict.nn import (
+    InteractionType,
+    NormalParamExtractor,
+    TensorDictModule,
+    set_interaction_type,
+)
 from torchrl.data import Bounded, Categorical
 from torchrl.modules import MLP, IndependentNormal, ProbabilisticActor, TanhNormal, ValueOperator
 from torchrl.objectives import ClipPPOLoss
@@ -36,7 +41,8 @@ def _policy(cfg, obs_dim, action_spec) -> ProbabilisticActor:
     if isinstance(action_spec, Categorical):
         net = MLP(in_features=obs_dim, out_features=action_spec.space.n, num_cells=hidden,
                   activation_class=activation)
-        return ProbabilisticActor(TensorDictModule(net, in_keys=["observation"], out_keys=["logits"]),
+        return ProbabilisticActor(TensorDictModule(net, in_keys=["observation"],
+                                                   out_keys=["logits"]),
                                   in_keys=["logits"], spec=action_spec,
                                   distribution_class=_CategoricalFromLogits, return_log_prob=True,
                                   default_interaction_type=InteractionType.RANDOM)
@@ -48,7 +54,8 @@ def _policy(cfg, obs_dim, action_spec) -> ProbabilisticActor:
                                             "high": action_spec.space.high}
     else:
         distribution, kwargs = IndependentNormal, {}
-    return ProbabilisticActor(TensorDictModule(net, in_keys=["observation"], out_keys=["loc", "scale"]),
+    return ProbabilisticActor(TensorDictModule(net, in_keys=["observation"],
+                                               out_keys=["loc", "scale"]),
                               in_keys=["loc", "scale"], spec=action_spec,
                               distribution_class=distribution, distribution_kwargs=kwargs,
                               return_log_prob=True, default_interaction_type=InteractionType.RANDOM)
@@ -81,7 +88,8 @@ class RunningNorm(torch.nn.Module):
         n, mean, var = obs.shape[0], obs.mean(0), obs.var(0, unbiased=False)
         total = self.count + n
         delta = mean - self.mean
-        self.var.copy_((self.var * self.count + var * n + delta ** 2 * self.count * n / total) / total)
+        self.var.copy_((self.var * self.count + var * n + delta ** 2 * self.count * n / total)
+                       / total)
         self.mean.copy_(self.mean + delta * n / total)
         self.count.copy_(total)
 
@@ -93,7 +101,8 @@ class PPO(Algorithm):
     def __init__(self, cfg, observation_spec, action_spec):
         obs_dim = observation_spec["observation"].shape[-1]
         self.actor = _policy(cfg, obs_dim, action_spec)
-        critic = ValueOperator(MLP(in_features=obs_dim, out_features=1, num_cells=list(cfg["hidden"]),
+        critic = ValueOperator(MLP(in_features=obs_dim, out_features=1,
+                                   num_cells=list(cfg["hidden"]),
                                    activation_class=getattr(torch.nn, cfg["activation"])),
                                in_keys=["observation"])
         self.advantage = GAE(gamma=float(cfg["gamma"]), lmbda=float(cfg["gae_lambda"]),
@@ -116,7 +125,8 @@ class PPO(Algorithm):
             if self.obs_norm is None:
                 return self.actor(td)
             # Only the observation goes in standardised; the env's tensordict keeps the raw one.
-            out = self.actor(TensorDict({"observation": self.obs_norm(td["observation"])}, td.batch_size))
+            out = self.actor(TensorDict({"observation": self.obs_norm(td["observation"])},
+                                        td.batch_size))
         return td.update(out.exclude("observation"))
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
@@ -126,7 +136,8 @@ class PPO(Algorithm):
             for key in ("observation", ("next", "observation")):
                 batch[key] = self.obs_norm(batch[key])
         if self.reward_clip is not None:
-            batch["next", "reward"] = batch["next", "reward"].clamp(-self.reward_clip, self.reward_clip)
+            batch["next", "reward"] = batch["next", "reward"].clamp(-self.reward_clip,
+                                                                    self.reward_clip)
         with torch.no_grad():
             self.advantage(batch)                   # time-ordered batch: GAE over its episodes
         flat = batch.reshape(-1)
@@ -142,7 +153,7 @@ class PPO(Algorithm):
                 self.updates += 1
                 metrics = {k: float(losses[k].detach()) for k in
                            ("loss_objective", "loss_critic", "loss_entropy", "entropy")
-                           if k in losses.keys()}
+                           if k in losses}
         if self.obs_norm is not None:
             self.obs_norm.update(raw)
         return metrics
@@ -161,7 +172,7 @@ class PPO(Algorithm):
 
 
 def incompatibility(observation_spec, action_spec):
-    if "observation" not in observation_spec.keys():
+    if "observation" not in observation_spec:
         return "it reads a flat `observation` vector, which the task does not provide"
     if isinstance(action_spec, Categorical) and action_spec.shape == torch.Size([]):
         return None

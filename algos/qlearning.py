@@ -44,7 +44,8 @@ class QLearning(Algorithm):
             s, a = transition["state_index"], transition["action"]
             s_next = transition["next", "state_index"]
             reward = float(transition["next", "reward"])
-            bootstrap = 0.0 if bool(transition["next", "terminated"]) else float(self.q[s_next].max())
+            bootstrap = (0.0 if bool(transition["next", "terminated"])
+                         else float(self.q[s_next].max()))
             td_error = reward + self.gamma * bootstrap - float(self.q[s, a])
             self.q[s, a] += self.alpha * td_error
             self.updates += 1
@@ -63,13 +64,14 @@ class QLearning(Algorithm):
 
 
 def incompatibility(observation_spec, action_spec):
-    if "state_index" not in observation_spec.keys() or \
+    if "state_index" not in observation_spec or \
             not isinstance(observation_spec["state_index"], Categorical):
         return "a Q-table needs a discrete state (`state_index`), which the task does not provide"
     return discrete_actions(action_spec)
 
 
 def build(cfg, observation_spec, action_spec, workdir=None):
-    return QLearning(n_states=observation_spec["state_index"].space.n, n_actions=action_spec.space.n,
+    return QLearning(n_states=observation_spec["state_index"].space.n,
+                     n_actions=action_spec.space.n,
                      alpha=cfg["alpha"], gamma=cfg["gamma"], eps_init=cfg["eps_init"],
                      eps_decay=cfg["eps_decay"], eps_min=cfg["eps_min"])

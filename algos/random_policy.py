@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from algos import Algorithm
 
-
 VECTOR_ENVS = True  # acts on a batch of envs (num_envs > 1)
 
 
@@ -12,7 +11,8 @@ class RandomPolicy(Algorithm):
         self.action_spec, self.frames_per_batch = action_spec, frames_per_batch
 
     def act(self, td, explore: bool):
-        td["action"] = self.action_spec.rand(td.batch_size)  # torch's global RNG, seeded by the runner
+        # torch's global RNG, seeded by the runner
+        td["action"] = self.action_spec.rand(td.batch_size)
         return td
 
     def update(self, batch):

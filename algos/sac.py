@@ -8,13 +8,17 @@ from __future__ import annotations
 
 import torch
 from tensordict import TensorDictBase
-from tensordict.nn import InteractionType, NormalParamExtractor, TensorDictModule
-from tensordict.nn import set_interaction_type
+from tensordict.nn import (
+    InteractionType,
+    NormalParamExtractor,
+    TensorDictModule,
+    set_interaction_type,
+)
 from torchrl.data import Bounded, LazyTensorStorage, ReplayBuffer
 from torchrl.modules import MLP, ProbabilisticActor, TanhNormal, ValueOperator
 from torchrl.objectives import SACLoss, SoftUpdate
 
-from algos import Algorithm
+from algos import Algorithm, load_optimizers
 
 STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
                ("next", "done"), ("next", "terminated"))
@@ -45,8 +49,10 @@ class SAC(Algorithm):
         self.loss.make_value_estimator(gamma=float(cfg["gamma"]))
         self.target_update = SoftUpdate(self.loss, tau=float(cfg["tau"]))
         self.optimizers = {
-            "actor": torch.optim.Adam(self.loss.actor_network_params.values(True, True), lr=cfg["lr"]),
-            "qvalue": torch.optim.Adam(self.loss.qvalue_network_params.values(True, True), lr=cfg["lr"]),
+            "actor": torch.optim.Adam(self.loss.actor_network_params.values(True, True),
+                                      lr=cfg["lr"]),
+            "qvalue": torch.optim.Adam(self.loss.qvalue_network_params.values(True, True),
+                                       lr=cfg["lr"]),
             "alpha": torch.optim.Adam([self.loss.log_alpha], lr=cfg["lr"]),
         }
         self.replay = ReplayBuffer(storage=LazyTensorStorage(int(cfg["buffer_size"])),
@@ -54,11 +60,12 @@ class SAC(Algorithm):
         self.action_spec = action_spec
         self.learning_starts = int(cfg["learning_starts"])
         self.updates_per_step = float(cfg["updates_per_step"])
-        self.frames, self.updates, self._update_credit = 0, 0, 0.0
+        self.transitions, self.updates, self._update_credit = 0, 0, 0.0
 
     def act(self, td, explore: bool):
-        if explore and self.frames < self.learning_starts:
-            td["action"] = self.action_spec.rand(td.batch_size)  # uniform warm-up, as SB3 and CleanRL do
+        if explore and self.transitions < self.learning_starts:
+            # uniform warm-up, as SB3 and CleanRL do
+            td["action"] = self.action_spec.rand(td.batch_size)
             return td
         mode = InteractionType.RANDOM if explore else InteractionType.DETERMINISTIC
         with torch.no_grad(), set_interaction_type(mode):
@@ -66,15 +73,15 @@ class SAC(Algorithm):
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         self.replay.extend(batch.reshape(-1).select(*STORED_KEYS))
-        self.frames += batch.numel()
-        if self.frames < self.learning_starts:
+        self.transitions += batch.numel()
+        if self.transitions < self.learning_starts:
             return {}
         self._update_credit += self.updates_per_step * batch.numel()
         metrics = {}
         while self._update_credit >= 1:
             self._update_credit -= 1
             losses = self.loss(self.replay.sample())
-            for name, optimizer in self.optimizers.items():
+            for optimizer in self.optimizers.values():
                 optimizer.zero_grad()
             (losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]).backward()
             for optimizer in self.optimizers.values():
@@ -89,21 +96,21 @@ class SAC(Algorithm):
         return {"loss": self.loss.state_dict(), "replay": self.replay.state_dict(),
                 "optimizers": {k: o.state_dict() for k, o in self.optimizers.items()},
                 "target_update": self.target_update.state_dict(),
-                "counters": (self.frames, self.updates, self._update_credit)}
+                "counters": (self.transitions, self.updates, self._update_credit)}
 
     def load_state_dict(self, state):
         self.loss.load_state_dict(state["loss"])
         self.replay.load_state_dict(state["replay"])
-        for name, optimizer in self.optimizers.items():
-            optimizer.load_state_dict(state["optimizers"][name])
+        load_optimizers(self.optimizers, state["optimizers"])
         self.target_update.load_state_dict(state["target_update"])
-        self.frames, self.updates, self._update_credit = state["counters"]
+        self.transitions, self.updates, self._update_credit = state["counters"]
 
 
 def incompatibility(observation_spec, action_spec):
-    if "observation" not in observation_spec.keys():
+    if "observation" not in observation_spec:
         return "it reads a flat `observation` vector, which the task does not provide"
-    if not isinstance(action_spec, Bounded) or action_spec.dtype not in (torch.float32, torch.float64):
+    if (not isinstance(action_spec, Bounded)
+            or action_spec.dtype not in (torch.float32, torch.float64)):
         return "it needs bounded continuous actions"
     return None
 

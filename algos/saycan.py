@@ -5,10 +5,11 @@ primitives in place of a learner. Run it on the PSL env with the skill-library p
 Each stage's primitive reads only what PSL's env estimates from vision: the stage object's (or the
 held object's) and the target's positions relative to the end effector, the stage's operator and
 its step count, the metres (radians) per unit of each end-effector action (`ee_scale`) and where
-the suite's controller is already heading (`controller_lead`), so one script serves every suite. The primitives follow §E.4: a top grasp lowers the hand onto the object
-and closes; a place lowers the held object onto the target and releases; push, open/close and turn
-are the hand-made interaction skills the library names (push through, pull back, rotate). The
-affordance of every skill is 1, as SayCan sets it for motion-planned skills.
+the suite's controller is already heading (`controller_lead`), so one script serves every suite.
+The primitives follow §E.4: a top grasp lowers the hand onto the object and closes; a place
+lowers the held object onto the target and releases; push, open/close and turn are the hand-made
+interaction skills the library names (push through, pull back, rotate). The affordance of every
+skill is 1, as SayCan sets it for motion-planned skills.
 """
 from __future__ import annotations
 
@@ -33,7 +34,8 @@ class SayCan(Algorithm):
         operator = OPERATORS[int(td["stage_operator"])]
         step = int(td["stage_steps"])
         if step == 0:
-            self.phase = {"name": "approach", "since": 0, "start": td["object_relative"].numpy().copy()}
+            self.phase = {"name": "approach", "since": 0,
+                          "start": td["object_relative"].numpy().copy()}
         move, turn, grip = getattr(self, f"_{operator}")(td["object_relative"].numpy(),
                                                            td["target_relative"].numpy(), step)
         scale = td["ee_scale"].numpy()
@@ -41,13 +43,20 @@ class SayCan(Algorithm):
         # A proportional step toward the goal: controllers that lag their target (Meta-World's
         # mocap hand) overshoot when asked for the whole displacement each step.
         action[:3] = self.cfg["gain"] * move / scale[:3]
-        if not move.any():   # hold still: bring a trailed target (a mocap, a persistent target) back to the hand
+        if not move.any():
+            # Hold still: bring a trailed target (a mocap, a persistent target) back to the hand.
             action[:3] = -td["controller_lead"].numpy() / scale[:3]
         if len(scale) > 3:
             action[3:6] = turn / scale[3:6]
         action[-1] = grip
         td["action"] = torch.as_tensor(np.clip(action, -1.0, 1.0), dtype=torch.float32)
         return td
+
+    def _grip(self, step: int, gripper: float):
+        """Hold still while the hand closes (or opens) for `grip_steps`, then lift."""
+        if step - self.phase["since"] >= self.cfg["grip_steps"]:
+            self._next("lift", step)
+        return np.zeros(3), np.zeros(3), gripper
 
     def _next(self, name: str, step: int) -> None:
         self.phase.update(name=name, since=step)
@@ -59,31 +68,32 @@ class SayCan(Algorithm):
         # The estimate is the mean of the visible (upper) surface: close a little below it.
         goal = obj - [0.0, 0.0, cfg["grasp_depth"]]
         if phase["name"] == "approach":
-            if np.linalg.norm(goal) < cfg["reach_tolerance"] or step - phase["since"] >= cfg["approach_steps"]:
+            reached = np.linalg.norm(goal) < cfg["reach_tolerance"]
+            if reached or step - phase["since"] >= cfg["approach_steps"]:
                 self._next("close", step)
             return goal, np.zeros(3), OPEN
         if phase["name"] == "close":
-            if step - phase["since"] >= cfg["grip_steps"]:
-                self._next("lift", step)
-            return np.zeros(3), np.zeros(3), CLOSED
+            return self._grip(step, CLOSED)
         return np.array([0.0, 0.0, cfg["lift_speed"]]), np.zeros(3), CLOSED
 
     def _place(self, held, target, step):
-        """Carry the held object over the target, lower it until it is at the target, release, lift."""
+        """Carry the held object over the target, lower it until it is at the target, release,
+        lift."""
         cfg, phase = self.cfg, self.phase
         offset = target - held
         if phase["name"] == "approach":
-            if np.linalg.norm(offset[:2]) < cfg["reach_tolerance"] or step - phase["since"] >= cfg["approach_steps"]:
+            over = np.linalg.norm(offset[:2]) < cfg["reach_tolerance"]
+            if over or step - phase["since"] >= cfg["approach_steps"]:
                 self._next("lower", step)
             return np.array([offset[0], offset[1], max(offset[2], 0.0)]), np.zeros(3), CLOSED
         if phase["name"] == "lower":
-            if offset[2] > -cfg["place_clearance"] or step - phase["since"] >= cfg["approach_steps"]:
+            down = offset[2] > -cfg["place_clearance"]
+            if down or step - phase["since"] >= cfg["approach_steps"]:
                 self._next("release", step)
-            return np.array([offset[0], offset[1], offset[2] + cfg["place_clearance"]]), np.zeros(3), CLOSED
+            lower = np.array([offset[0], offset[1], offset[2] + cfg["place_clearance"]])
+            return lower, np.zeros(3), CLOSED
         if phase["name"] == "release":
-            if step - phase["since"] >= cfg["grip_steps"]:
-                self._next("lift", step)
-            return np.zeros(3), np.zeros(3), OPEN
+            return self._grip(step, OPEN)
         return np.array([0.0, 0.0, cfg["lift_speed"]]), np.zeros(3), OPEN
 
     def _push(self, obj, target, step):
@@ -91,7 +101,8 @@ class SayCan(Algorithm):
         direction = self.phase["start"] * [1.0, 1.0, 0.0]
         direction /= max(np.linalg.norm(direction), 1e-9)
         if self.phase["name"] == "approach":
-            if np.linalg.norm(obj) < self.cfg["reach_tolerance"] * 2 or step - self.phase["since"] >= self.cfg["approach_steps"]:
+            reached = np.linalg.norm(obj) < self.cfg["reach_tolerance"] * 2
+            if reached or step - self.phase["since"] >= self.cfg["approach_steps"]:
                 self._next("through", step)
             return obj, np.zeros(3), CLOSED
         return self.cfg["push_speed"] * direction, np.zeros(3), CLOSED
@@ -118,9 +129,11 @@ class SayCan(Algorithm):
 
 
 def incompatibility(observation_spec, action_spec):
-    needed = {"stage_operator", "stage_steps", "object_relative", "target_relative", "ee_scale", "controller_lead"}
+    needed = {"stage_operator", "stage_steps", "object_relative", "target_relative", "ee_scale",
+              "controller_lead"}
     if not needed <= set(observation_spec.keys()):
-        return "it scripts skills over PSL's estimates; run it with task.method=psl (and plan.prompt=skills)"
+        return ("it scripts skills over PSL's estimates; run it with task.method=psl "
+                "(and plan.prompt=skills)")
     return None
 
 

@@ -16,9 +16,8 @@ from hydra.errors import HydraException
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-import algos
-import tasks
-
+# algos and tasks (torch, torchrl, simulators) are imported where a config is validated, not here:
+# post-processing (bench.reference, bench.leaderboard, ...) reads CONF_DIR without them.
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 GROUPS = ("task", "algo", "budget", "logger", "experiment")
 POSITIVE_BUDGET_KEYS = ("total_steps", "eval_every", "eval_episodes", "train_log_every")
@@ -45,22 +44,27 @@ _spec_cache: dict[str, tuple] = {}
 
 
 def _task_specs(task_cfg):
+    import tasks
     key = OmegaConf.to_yaml(task_cfg)
     if key not in _spec_cache:
         env = tasks.make(task_cfg, seed=0)
         _spec_cache[key] = (env.observation_spec, env.action_spec)
         env.close()
         del env
-        gc.collect()   # an env's simulator sits in reference cycles: free it before the next is built
+        gc.collect()   # an env's simulator sits in reference cycles: free it now
     return _spec_cache[key]
 
 
 def _vectorised(algo: str) -> bool:
+    import algos
     return getattr(algos.module(algo), "VECTOR_ENVS", False)
 
 
 def validate(cfg: DictConfig) -> None:
     """Raise ConfigError (one line) for anything the run could not be started with."""
+    import algos
+    import tasks
+    from bench import pretrained
     try:
         _as_int(cfg.seed, "seed", 0)
         _as_int(cfg.threads, "threads", 1)
@@ -71,8 +75,11 @@ def validate(cfg: DictConfig) -> None:
         algo_module = algos.module(cfg.algo.name)
         if hasattr(algo_module, "check"):
             algo_module.check(cfg.algo)
+        pretrained.check(cfg.algo)
         observation_spec, action_spec = _task_specs(cfg.task)
         reason = algos.module(cfg.algo.name).incompatibility(observation_spec, action_spec)
+        if not reason:
+            pretrained.check(cfg.algo, observation_spec, action_spec)
     except (tasks.TaskConfigError, algos.AlgoConfigError) as error:
         raise ConfigError(str(error)) from None
     except OmegaConfBaseException as error:
@@ -81,7 +88,8 @@ def validate(cfg: DictConfig) -> None:
         raise ConfigError(f"algo={cfg.algo.name} learns from one env; num_envs={num_envs} works "
                           f"with: {', '.join(a for a in sorted(algos.ALGOS) if _vectorised(a))}")
     if reason:
-        raise ConfigError(f"algo={cfg.algo.name} cannot run task={cfg.task.family}/{cfg.task.name}: "
+        raise ConfigError(f"algo={cfg.algo.name} cannot run "
+                          f"task={cfg.task.family}/{cfg.task.name}: "
                           f"{reason}; valid algos for this task: "
                           + ", ".join(a for a in sorted(algos.ALGOS)
                                       if not algos.module(a).incompatibility(observation_spec,

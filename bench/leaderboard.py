@@ -12,13 +12,19 @@ from pathlib import Path
 import pandas as pd
 
 from bench.record import atomic_write
-from bench.reference import (PROJECT_ROOT, load_paper_table, paper_refs, paper_spread, paper_value,
-                             verdict)
+from bench.reference import (
+    PROJECT_ROOT,
+    load_paper_table,
+    paper_refs,
+    paper_spread,
+    paper_value,
+    verdict,
+)
 from bench.stats import COUNTER_KEYS, estimate, load_runs
 
-COLUMNS = ["task", "algo", "variant", "metric", "goal", "n_seeds", "iqm", "mean", "ci_low", "ci_high",
-           "mean_ci_low", "mean_ci_high", "env_steps", "episodes", "wall_s", "paper_value",
-           "paper_source", "verdict", "n_failed", "experiment"]
+COLUMNS = ["task", "algo", "variant", "metric", "goal", "n_seeds", "iqm", "mean", "ci_low",
+           "ci_high", "mean_ci_low", "mean_ci_high", "env_steps", "episodes", "wall_s",
+           "paper_value", "paper_source", "verdict", "n_failed", "experiment"]
 
 
 def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
@@ -48,9 +54,11 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
                 "n_seeds": est.n,
                 "iqm": est.iqm, "mean": est.mean, "ci_low": est.iqm_ci[0], "ci_high": est.iqm_ci[1],
                 "mean_ci_low": est.mean_ci[0], "mean_ci_high": est.mean_ci[1],
-                "env_steps": int(done.env_steps.mean()), "episodes": float(finals["episodes"].mean()),
+                "env_steps": int(done.env_steps.mean()),
+                "episodes": float(finals["episodes"].mean()),
                 "wall_s": float(done.wall_s.mean()), "paper_value": value, "paper_source": source,
-                "verdict": verdict(goal, value, est.iqm_ci, paper_spread(ref, table)), "n_failed": n_failed,
+                "verdict": verdict(goal, value, est.iqm_ci, paper_spread(ref, table)),
+                "n_failed": n_failed,
                 "experiment": ",".join(sorted(set(done.experiment.dropna()))),
             })
     board = pd.DataFrame(rows, columns=COLUMNS)
@@ -82,7 +90,8 @@ def main(argv=None) -> int:
     if args.show is not None:
         shown = board if not args.show else board[(board.task + "/" + board.algo).isin(args.show)]
         with pd.option_context("display.width", 200, "display.max_columns", 30):
-            print(shown.drop(columns=["mean_ci_low", "mean_ci_high", "experiment"]).to_string(index=False))
+            brief = shown.drop(columns=["mean_ci_low", "mean_ci_high", "experiment"])
+            print(brief.to_string(index=False))
     print(f"leaderboard: {len(board)} rows from {len(runs)} runs -> {args.out}")
     return 0
 

@@ -10,16 +10,25 @@ import argparse
 import sys
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import pandas as pd
+from matplotlib.figure import Figure  # not pyplot: no backend or global figure state to set up
 
-from bench.reference import (PROJECT_ROOT, experiment_tables, load_paper_table, official_curve,
-                             paper_value)
 from bench.record import TRAJECTORIES
-from bench.stats import curve_estimates, estimate, load_curves, load_runs, runs_for_row, table_row_values
+from bench.reference import (
+    PROJECT_ROOT,
+    experiment_tables,
+    load_paper_table,
+    official_curve,
+    paper_value,
+)
+from bench.stats import (
+    curve_estimates,
+    estimate,
+    load_curves,
+    load_runs,
+    runs_for_row,
+    table_row_values,
+)
 
 
 def _slug(text: str) -> str:
@@ -29,7 +38,6 @@ def _slug(text: str) -> str:
 def _save(fig, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path
 
 
@@ -46,7 +54,8 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
             metrics[1:] = ["return_mean"]
         # With action repeat, x is frames: the unit the DrQ-v2 curves (and DMC papers) use.
         x = "frames" if (first_eval.frames != first_eval.env_steps).any() else "env_steps"
-        fig, axes = plt.subplots(1, len(metrics), figsize=(5.5 * len(metrics), 4), squeeze=False)
+        fig = Figure(figsize=(5.5 * len(metrics), 4))
+        axes = fig.subplots(1, len(metrics), squeeze=False)
         for ax, metric in zip(axes[0], metrics):
             for algo, runs_of_algo in group.groupby("algo"):
                 curves, steps = load_curves(runs_of_algo.run_dir, metric, x)
@@ -99,21 +108,24 @@ def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
             paper, _ = paper_value(row.get("paper"), paper_table)
             at = f" @ {row['frame']}" if "frame" in row else ""
             metric, _, case = row["metric"].partition("@")
-            label = f"{row['task']}\n{row.get('label', row['algo'])}" + (f"\n{case}" if case else "")
+            label = (f"{row['task']}\n{row.get('label', row['algo'])}"
+                     + (f"\n{case}" if case else ""))
             panels.setdefault(metric + at, []).append((label, estimate(values), paper))
         if not panels:
             continue
         width = max(len(bars) for bars in panels.values())
-        fig, axes = plt.subplots(len(panels), 1, figsize=(max(5, 1.6 * width), 3.6 * len(panels)),
-                                 squeeze=False)
+        fig = Figure(figsize=(max(5, 1.6 * width), 3.6 * len(panels)))
+        axes = fig.subplots(len(panels), 1, squeeze=False)
         for ax, (metric, bars) in zip(axes[:, 0], panels.items()):
             for i, (label, est, paper) in enumerate(bars):
-                ax.bar(i, est.iqm, color="tab:blue", alpha=0.8, label="ours (IQM, 95% CI)" if i == 0 else None)
+                ax.bar(i, est.iqm, color="tab:blue", alpha=0.8,
+                       label="ours (IQM, 95% CI)" if i == 0 else None)
                 ax.errorbar(i, est.iqm, yerr=[[est.iqm - est.iqm_ci[0]], [est.iqm_ci[1] - est.iqm]],
                             color="k", capsize=4)
                 if paper is not None:
+                    first = "paper" not in ax.get_legend_handles_labels()[1]
                     ax.scatter(i, paper, marker="D", color="tab:red", zorder=3,
-                               label="paper" if "paper" not in ax.get_legend_handles_labels()[1] else None)
+                               label="paper" if first else None)
             ax.set_xticks(range(len(bars)), [b[0] for b in bars], fontsize=7)
             ax.set_ylabel(metric)
             ax.grid(axis="y", alpha=0.3)
@@ -132,7 +144,8 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     traced = runs[[(Path(d) / TRAJECTORIES).exists() for d in runs.run_dir]] if len(runs) else runs
     for (experiment, task), group in traced.groupby(["experiment", "task"]):
         algos = sorted(group.algo.unique())
-        fig, axes = plt.subplots(1, len(algos), figsize=(5 * len(algos), 4.6), squeeze=False)
+        fig = Figure(figsize=(5 * len(algos), 4.6))
+        axes = fig.subplots(1, len(algos), squeeze=False)
         for ax, algo in zip(axes[0], algos):
             run = group[group.algo == algo].sort_values("seed").iloc[0]
             paths = pd.read_csv(Path(run.run_dir) / TRAJECTORIES)
@@ -142,18 +155,23 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
                 x, y = ("base_x", "base_y") if navigation else ("ee_x", "ee_y")
                 line, = ax.plot(path[x], path[y], label=name, linewidth=1.2)
                 if not navigation:
-                    ax.plot(path.base_x, path.base_y, color=line.get_color(), linestyle="--", linewidth=0.8)
-                ax.scatter(path.goal_x.iloc[0], path.goal_y.iloc[0], marker="*", s=90, color=line.get_color())
-                ax.plot([path[x].iloc[0], path.goal_x.iloc[0]], [path[y].iloc[0], path.goal_y.iloc[0]],
+                    ax.plot(path.base_x, path.base_y, color=line.get_color(), linestyle="--",
+                            linewidth=0.8)
+                ax.scatter(path.goal_x.iloc[0], path.goal_y.iloc[0], marker="*", s=90,
+                           color=line.get_color())
+                ax.plot([path[x].iloc[0], path.goal_x.iloc[0]],
+                        [path[y].iloc[0], path.goal_y.iloc[0]],
                         color=line.get_color(), linestyle=":", linewidth=0.6)
-            ax.set_title(f"{algo} (seed {run.seed}): {'base' if navigation else 'end effector (base dashed)'}")
+            drawn = "base" if navigation else "end effector (base dashed)"
+            ax.set_title(f"{algo} (seed {run.seed}): {drawn}")
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
             ax.set_aspect("equal", adjustable="datalim")
             ax.grid(alpha=0.3)
             if paths.episode.nunique() <= 8:
                 ax.legend(fontsize=7)
-        fig.suptitle(f"{experiment}: {task}, final evaluation\n(straight line dotted, goal *)", fontsize=9)
+        fig.suptitle(f"{experiment}: {task}, final evaluation\n(straight line dotted, goal *)",
+                     fontsize=9)
         fig.tight_layout()
         written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_trajectories.png"))
     return written
@@ -168,7 +186,8 @@ def main(argv=None) -> int:
     if runs.empty:
         print(f"error: no run records (summary.json) under {args.records}", file=sys.stderr)
         return 2
-    written = learning_curves(runs, args.out) + paper_bars(runs, args.out) + trajectory_plots(runs, args.out)
+    written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
+               + trajectory_plots(runs, args.out))
     for path in written:
         print(f"wrote {path}")
     return 0

@@ -61,7 +61,8 @@ def true_centre(scene, grounding: dict) -> np.ndarray:
     only, e.g. a handle), each weighted by the volume of its bounding box."""
     from tasks.psl.sequencing import object_geoms
     model, data = scene.model, scene.data
-    geoms = [g for g in object_geoms(model, grounding) if model.geom_group[g] <= 2]   # the drawn ones
+    geoms = [g for g in object_geoms(model, grounding)
+             if model.geom_group[g] <= 2]   # the drawn ones
     volume = np.maximum(np.prod(2 * model.geom_size[geoms], axis=1), 1e-9)
     return (volume[:, None] * data.geom_xpos[geoms]).sum(axis=0) / volume.sum()
 
@@ -76,8 +77,8 @@ def measure_poses(env, task: str, resets: int) -> list[dict]:
             estimate = seen.position(label)
             truth = true_centre(env.scene, env.grounding[label])
             error = np.nan if estimate is None else 1000 * float(np.linalg.norm(estimate - truth))
-            rows.append({"task": task, "object": label, "seed": seed, "points": len(seen.points(label)),
-                         "error_mm": round(error, 2)})
+            rows.append({"task": task, "object": label, "seed": seed,
+                         "points": len(seen.points(label)), "error_mm": round(error, 2)})
     return rows
 
 
@@ -94,7 +95,8 @@ def rollouts(env, algo, episodes: int) -> dict:
                 checks.append(env.stage_check)
             if env.last_sequencing is not calls[-1]:
                 calls.append(env.last_sequencing)
-    return {"checks": checks, "calls": calls, "steps": steps, "seconds": time.perf_counter() - started}
+    return {"checks": checks, "calls": calls, "steps": steps,
+            "seconds": time.perf_counter() - started}
 
 
 def summarise(task: str, poses: list[dict], teleport: dict, planned: dict) -> dict:
@@ -102,25 +104,29 @@ def summarise(task: str, poses: list[dict], teleport: dict, planned: dict) -> di
     seen = errors[np.isfinite(errors)]
     agree = [c["vision"] == c["simulator"] for c in teleport["checks"]]
     calls = planned["calls"]
-    ik = [c for c in calls if c["reason"] not in ("no collision-free IK solution",) and "not seen" not in c["reason"]]
+    seen_calls = [c for c in calls if "not seen" not in c["reason"]]
+    ik = [c for c in seen_calls if c["reason"] != "no collision-free IK solution"]
     found = [c for c in ik if c["ok"]]
     planning = np.array([c["times"]["planning_s"] for c in ik if "planning_s" in c["times"]])
     executed = [c for c in found if c["steps"]]
-    phases = {phase: np.mean([c["times"].get(f"{phase}_s", 0.0) for c in found]) if found else np.nan
-              for phase in ("perception", "ik", "planning", "execution")}
+    phases = {phase: np.mean([c["times"].get(f"{phase}_s", 0.0) for c in found])
+              if found else np.nan for phase in ("perception", "ik", "planning", "execution")}
     return {
-        "task": task, "pose_estimates": len(errors), "pose_unseen": int((~np.isfinite(errors)).sum()),
+        "task": task, "pose_estimates": len(errors),
+        "pose_unseen": int((~np.isfinite(errors)).sum()),
         "pose_median_mm": round(float(np.median(seen)), 1) if len(seen) else np.nan,
         "pose_p95_mm": round(float(np.percentile(seen, 95)), 1) if len(seen) else np.nan,
-        "check_steps": len(agree), "check_agreement": round(float(np.mean(agree)), 4) if agree else np.nan,
+        "check_steps": len(agree),
+        "check_agreement": round(float(np.mean(agree)), 4) if agree else np.nan,
         "vision_only": sum(c["vision"] and not c["simulator"] for c in teleport["checks"]),
         "simulator_only": sum(c["simulator"] and not c["vision"] for c in teleport["checks"]),
-        "seq_calls": len(calls), "target_seen": round(np.mean(["not seen" not in c["reason"] for c in calls]), 3),
-        "ik_found": round(len(ik) / max(1, sum("not seen" not in c["reason"] for c in calls)), 3),
+        "seq_calls": len(calls), "target_seen": round(len(seen_calls) / len(calls), 3),
+        "ik_found": round(len(ik) / max(1, len(seen_calls)), 3),
         "path_found": round(len(found) / max(1, len(ik)), 3),
         "planning_median_s": round(float(np.median(planning)), 3) if len(planning) else np.nan,
         "planning_p95_s": round(float(np.percentile(planning, 95)), 3) if len(planning) else np.nan,
-        "executed_contact_free": round(np.mean([c["contacts"] == 0 for c in executed]), 3) if executed else np.nan,
+        "executed_contact_free": (round(np.mean([c["contacts"] == 0 for c in executed]), 3)
+                                  if executed else np.nan),
         **{f"seq_{phase}_s": round(float(value), 3) for phase, value in phases.items()},
         "psl_steps_per_s": round(teleport["steps"] / max(teleport["seconds"], 1e-9), 1),
     }
@@ -128,11 +134,13 @@ def summarise(task: str, poses: list[dict], teleport: dict, planned: dict) -> di
 
 def to_markdown(frame: pd.DataFrame) -> str:
     lines = ["# PSL Sequencing module, measured (`python -m bench.psl_checks`)", "",
-             ("Pose error: estimated (mean of the object's points from the two calibrated views) vs the "
-              "centre of the object's geoms (bounding-box volume weighted; a part's geoms only), over seeded resets. Stage checks: PSL's termination "
-              "conditions from vision vs the simulator's stage flags, per learner step of scripted "
-              "rollouts (seq.mode=teleport). Planning: seq.mode=plan, through the suite's controller; "
-              "contact-free = no robot contact with anything but what it holds while executing."), "",
+             ("Pose error: estimated (mean of the object's points from the two calibrated views) "
+              "vs the centre of the object's geoms (bounding-box volume weighted; a part's geoms "
+              "only), over seeded resets. Stage checks: PSL's termination conditions from vision "
+              "vs the simulator's stage flags, per learner step of scripted rollouts "
+              "(seq.mode=teleport). Planning: seq.mode=plan, through the suite's controller; "
+              "contact-free = no robot contact with anything but what it holds while executing."),
+             "",
              "| " + " | ".join(frame.columns) + " |", "|" + "---|" * len(frame.columns)]
     lines += ["| " + " | ".join("" if pd.isna(v) else f"{v:g}" if isinstance(v, float) else str(v)
                                 for v in row) + " |" for row in frame.itertuples(index=False)]
@@ -149,13 +157,15 @@ def main(argv=None) -> int:
     names = [t for t in args.tasks.split(",") if t] or all_tasks()
     unknown = sorted(set(names) - set(all_tasks()))
     if unknown or args.resets < 1 or args.episodes < 1:
-        print(f"bench.psl_checks: unknown task(s) {', '.join(unknown)}; valid: {', '.join(all_tasks())}"
-              if unknown else "bench.psl_checks: --resets and --episodes must be >= 1", file=sys.stderr)
+        print(f"bench.psl_checks: unknown task(s) {', '.join(unknown)}; "
+              f"valid: {', '.join(all_tasks())}" if unknown
+              else "bench.psl_checks: --resets and --episodes must be >= 1", file=sys.stderr)
         return 2
     out = Path(args.out)
     summary_path, poses_path = out / "sequencing.csv", out / "poses.csv"
-    old_rows = pd.read_csv(summary_path) if summary_path.exists() else pd.DataFrame(columns=["task"])
-    old_poses = pd.read_csv(poses_path) if poses_path.exists() else pd.DataFrame(columns=["task"])
+    empty = pd.DataFrame(columns=["task"])
+    old_rows = pd.read_csv(summary_path) if summary_path.exists() else empty
+    old_poses = pd.read_csv(poses_path) if poses_path.exists() else empty
     for task in names:   # each task's rows are written as soon as they are measured
         env, algo = make(task, "seq.mode=teleport")
         poses = measure_poses(env, task, args.resets)

@@ -16,31 +16,38 @@ import io
 import json
 import os
 import platform
+import secrets
 import subprocess
-import tempfile
 from pathlib import Path
-
-import torch
 
 EVAL_COLUMNS = ("frames", "env_steps", "updates", "episodes", "wall_s", "return_mean", "return_std",
                 "success_rate", "ep_len_mean", "n_episodes")
-TRAJECTORIES = "trajectories.csv"   # per-step positions of the final evaluation, where a task has them
+# per-step positions of the final evaluation, where a task has them
+TRAJECTORIES = "trajectories.csv"
 RECORD_FILES = ("config.yaml", "eval.csv", "train.csv", "summary.json", TRAJECTORIES)
 CHECKPOINT = Path("checkpoint") / "state.pt"
-_UMASK = os.umask(0)
-os.umask(_UMASK)
+
+
+def _create_beside(path: Path) -> tuple[int, Path]:
+    """A new, empty temporary file next to `path`, opened for writing. Mode 0666 less the umask,
+    which the kernel applies (mkstemp's 0600 would hide records, which are for sharing)."""
+    while True:
+        tmp = path.parent / f".{path.name}.{secrets.token_hex(4)}"
+        try:
+            return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666), tmp
+        except FileExistsError:
+            continue
 
 
 def atomic_write(path: Path, data: bytes | str) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    fd, tmp = _create_beside(path)
     try:
         with os.fdopen(fd, "wb") as handle:
             handle.write(data.encode() if isinstance(data, str) else data)
             handle.flush()
             os.fsync(handle.fileno())
-        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600 files; records are for sharing
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -69,9 +76,8 @@ def stack_versions() -> dict[str, str]:
 
 def git_commit() -> str | None:
     try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5,
-                             check=False,
-                             cwd=Path(__file__).resolve().parent)
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                             timeout=5, check=False, cwd=Path(__file__).resolve().parent)
         return out.stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         return None
@@ -91,6 +97,7 @@ class RunRecord:
         return json.loads(path.read_text()) if path.exists() else None
 
     def load_checkpoint(self) -> dict | None:
+        import torch  # here, not at the top: the post-processing tools import this module
         path = self.dir / CHECKPOINT
         return torch.load(path, weights_only=False) if path.exists() else None
 
@@ -105,12 +112,14 @@ class RunRecord:
     def save_checkpoint(self, state: dict) -> None:
         # The tables travel inside the checkpoint: a resumed run restores them from the same
         # instant as the learner, so a crash between the two writes cannot duplicate a row.
+        import torch
         buffer = io.BytesIO()
         torch.save({**state, "eval_rows": self.eval_rows, "train_rows": self.train_rows}, buffer)
         atomic_write(self.dir / CHECKPOINT, buffer.getvalue())
 
     def restore_tables(self, checkpoint: dict) -> None:
-        self.eval_rows, self.train_rows = list(checkpoint["eval_rows"]), list(checkpoint["train_rows"])
+        self.eval_rows = list(checkpoint["eval_rows"])
+        self.train_rows = list(checkpoint["train_rows"])
 
     def write_summary(self, **fields) -> None:
         summary = {**fields, "versions": stack_versions(), "git_commit": self.commit}

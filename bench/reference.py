@@ -44,9 +44,9 @@ def experiment_sweeps(name: str) -> list[dict]:
 
 
 def experiment_table_files(name: str) -> dict[str, list[str]]:
-    """Extra table files an experiment writes, one per paper table (`table_files: {wbm_tab4: [IV]}`):
-    each holds the rows whose reference is in those paper tables (a row without a reference
-    names its table in `in_table`)."""
+    """Extra table files an experiment writes, one per paper table
+    (`table_files: {wbm_tab4: [IV]}`): each holds the rows whose reference is in those paper
+    tables (a row without a reference names its table in `in_table`)."""
     cfg = _experiment(name)
     return OmegaConf.to_container(cfg.table_files) if cfg.get("table_files") else {}
 
@@ -64,7 +64,8 @@ def paper_refs() -> dict[tuple[str, str, str], dict]:
 
 
 def official_curve(dmc_task: str) -> pd.DataFrame | None:
-    """The official DrQ-v2 runs of one DMC task (`cartpole_balance`): seed, frame, episode_reward."""
+    """The official DrQ-v2 runs of one DMC task (`cartpole_balance`): seed, frame,
+    episode_reward."""
     path = CURVES_DIR / f"dmc_{dmc_task}.csv"
     return pd.read_csv(path)[["seed", "frame", "episode_reward"]] if path.exists() else None
 
@@ -108,7 +109,8 @@ def paper_value(ref: dict | None, table: pd.DataFrame) -> tuple[float | None, st
     if ref.get("source") == "drqv2_curves":
         at = curve_at(ref)
         return float(at.mean()), f"DrQ-v2 official, {len(at)} seeds at {int(ref['frame'])} frames"
-    return float(_table_row(ref, table).value), f"{ref['source']} Tab. {ref['table']} ({ref['method']})"
+    source = f"{ref['source']} Tab. {ref['table']} ({ref['method']})"
+    return float(_table_row(ref, table).value), source
 
 
 def load_paper_table() -> pd.DataFrame:

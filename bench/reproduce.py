@@ -63,7 +63,8 @@ def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
                "n_failed": int(mine.status.isin(["failed", "diverged"]).sum())}
         if finals:
             est = estimate(finals)
-            goal = mine.metric_goals.iloc[0].get(spec["metric"].split("@")[0], "max")  # per-case: its metric's
+            # a per-case metric (`time_to_goal@g5_0`) has the goal of its metric
+            goal = mine.metric_goals.iloc[0].get(spec["metric"].split("@")[0], "max")
             row.update(iqm=round(est.iqm, 3), ci_low=round(est.iqm_ci[0], 3),
                        ci_high=round(est.iqm_ci[1], 3), mean=round(est.mean, 3),
                        env_steps=int(mine[mine.status.isin(["completed", "interrupted"])]
@@ -78,11 +79,12 @@ def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
 
 def to_markdown(table: pd.DataFrame, name: str) -> str:
     lines = [f"# {name}: ours vs paper", "",
-             ("Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable), final evaluation "
-              "of each run. Verdict: `reproduced` if the paper value lies in our CI, or where the "
-              "reference has a spread (the official DrQ-v2 seeds' range, a printed ±) if our CI "
-              "overlaps it."), "",
-             "| task | algo | metric | paper | ours IQM [95% CI] | mean | n | failed | env steps | verdict |",
+             ("Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable), final "
+              "evaluation of each run. Verdict: `reproduced` if the paper value lies in our CI, "
+              "or where the reference has a spread (the official DrQ-v2 seeds' range, a printed ±) "
+              "if our CI overlaps it."), "",
+             ("| task | algo | metric | paper | ours IQM [95% CI] | mean | n | failed | env steps "
+              "| verdict |"),
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in table.itertuples():
         paper = "" if pd.isna(r.paper_value) else f"{r.paper_value:g} ({r.paper_source})"
@@ -93,8 +95,9 @@ def to_markdown(table: pd.DataFrame, name: str) -> str:
         ours = "" if pd.isna(r.iqm) else f"{r.iqm:.2f} [{r.ci_low:.2f}, {r.ci_high:.2f}]"
         mean = "" if pd.isna(r.mean) else f"{r.mean:.2f}"
         steps = "" if pd.isna(r.env_steps) else f"{int(r.env_steps)}"
-        lines.append(f"| {r.task} | {r.algo} | {r.metric} | {paper} | {ours} | {mean} | {r.n_seeds} "
-                     f"| {r.n_failed} | {steps} | {'' if pd.isna(r.verdict) else r.verdict} |")
+        verdict_text = "" if pd.isna(r.verdict) else r.verdict
+        lines.append(f"| {r.task} | {r.algo} | {r.metric} | {paper} | {ours} | {mean} "
+                     f"| {r.n_seeds} | {r.n_failed} | {steps} | {verdict_text} |")
     return "\n".join(lines) + "\n"
 
 
@@ -110,14 +113,16 @@ def main(argv=None) -> int:
     names = [o.split("=", 1)[1] for o in args.overrides if o.startswith("experiment=")]
     tables = experiment_tables()
     if len(names) != 1 or names[0] not in tables:
-        print(f"error: give one experiment=<name>; valid: {', '.join(sorted(tables))}", file=sys.stderr)
+        print(f"error: give one experiment=<name>; valid: {', '.join(sorted(tables))}",
+              file=sys.stderr)
         return 2
     name = names[0]
     runs_dir, records_dir = args.root / "runs" / name, args.root / "records" / name
     if not args.no_run:
         for sweep in experiment_sweeps(name) or [{}]:
             command = [sys.executable, "-m", "bench.train", "-m", *args.overrides,
-                       *(f"{key}={value}" for key, value in sweep.items()), f"hydra.sweep.dir={runs_dir}"]
+                       *(f"{key}={value}" for key, value in sweep.items()),
+                       f"hydra.sweep.dir={runs_dir}"]
             if subprocess.call(command, cwd=PROJECT_ROOT) == 2:
                 return 2
     if runs_dir.is_dir():  # also under --no-run: runs stopped mid-way (to resume) are recorded too

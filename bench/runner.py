@@ -1,7 +1,8 @@
 """One training run, start to finish: build, (resume,) collect, update, evaluate, record.
 
 The runner knows nothing of simulators or learners beyond the two seams: `tasks.make` gives a
-TorchRL env, `algos.build` an `Algorithm` (act / update / state_dict).
+TorchRL env and `tasks.info` its `TaskInfo` (tasks/base.py), `algos.build` an `Algorithm`
+(algos/__init__.py).
 """
 from __future__ import annotations
 
@@ -19,15 +20,14 @@ from pathlib import Path
 import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
-from torchrl.envs import SerialEnv
 from tqdm import tqdm
 
 import algos
 import tasks
+from bench import pretrained
 from bench.loggers import MetricLogger
 from bench.record import TRAJECTORIES, RunRecord, atomic_write, rows_to_csv
 
-logging.getLogger("torchrl").setLevel(logging.WARNING)  # its per-buffer INFO lines drown the bar
 EVAL_SEED_OFFSET = 1_000_003  # evaluation episodes never share the training env's random stream
 TRACE_EVERY = 5               # steps between two kept positions of a final-evaluation trajectory
 
@@ -55,7 +55,8 @@ def seed_everything(seed: int) -> None:
 
 
 def rng_states() -> dict:
-    return {"python": random.getstate(), "numpy": np.random.get_state(), "torch": torch.get_rng_state()}
+    return {"python": random.getstate(), "numpy": np.random.get_state(),
+            "torch": torch.get_rng_state()}
 
 
 def restore_rng_states(states: dict) -> None:
@@ -64,34 +65,37 @@ def restore_rng_states(states: dict) -> None:
     torch.set_rng_state(states["torch"])
 
 
-def evaluate(env, algo, n_episodes: int, max_steps: int, metric_keys, seed: int,
-             traces: list | None = None) -> dict:
-    """Mean over `n_episodes` deterministic-policy episodes; task metrics are read at each
-    episode's last step. Re-seeding first makes every evaluation see the same episodes. Tasks
-    whose evaluation cycles through named cases (`env.case_names`, e.g. the thesis's test goals)
-    also get each metric per case, as `<metric>@<case>`. Tasks with a per-step `trace` (positions,
-    named by `env.trace_columns`) append one row per step to `traces` when it is given."""
+def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = None) -> dict:
+    """Mean over `n_episodes` deterministic-policy episodes; the task's metrics (`info.metrics`)
+    are read at each episode's last step. Re-seeding first makes every evaluation see the same
+    episodes. Tasks whose evaluation cycles through named cases (`info.cases`, e.g. the thesis's
+    test goals) also get each metric per case, as `<metric>@<case>`. Tasks with a per-step
+    `trace` (`info.trace_columns`) append one row per kept step to `traces` when it is given."""
     env.set_seed(seed)
-    names = getattr(env, "case_names", None) or []
+    names, metric_keys = info.cases, info.metrics
     episodes = []
     for _ in range(n_episodes):
         with torch.no_grad():
-            trajectory = env.rollout(max_steps, policy=lambda td: algo.act(td, explore=False),
+            trajectory = env.rollout(info.eval_max_steps,
+                                     policy=lambda td: algo.act(td, explore=False),
                                      break_when_any_done=True)
         last = trajectory[-1]["next"]
         episode = {"return_mean": float(trajectory["next", "reward"].sum()),
                    "ep_len_mean": trajectory.shape[0],
                    # Tasks without a success notion (DMC) report NaN, never a made-up 0.
-                   "success_rate": float(last["success"].any()) if "success" in last.keys() else float("nan"),
-                   **{key: float(last[key].float().mean()) for key in metric_keys}}
-        episode["case"] = int(last["case"]) if "case" in last.keys() else 0
-        if traces is not None and "trace" in last.keys():
+                   "success_rate": (float(last["success"].any()) if info.has_success
+                                    else float("nan")),
+                   **{key: float(last[key].float().mean()) for key in metric_keys},
+                   "case": int(last["case"]) if names else 0}
+        if traces is not None and info.trace_columns:
             path = trajectory["next", "trace"].tolist()
             for step, values in enumerate(path, start=1):
                 if step % TRACE_EVERY and step != len(path):
-                    continue   # every TRACE_EVERY-th step (and the last), in millimetres: plots, not replays
-                traces.append({"episode": len(episodes), "case": names[episode["case"]] if names else "",
-                               "step": step, **{k: round(v, 3) for k, v in zip(env.trace_columns, values)}})
+                    continue   # every TRACE_EVERY-th step (and the last): plots, not replays
+                traces.append({"episode": len(episodes),
+                               "case": names[episode["case"]] if names else "",
+                               "step": step,
+                               **{k: round(v, 3) for k, v in zip(info.trace_columns, values)}})
         episodes.append(episode)
     keys = ["return_mean", "success_rate", "ep_len_mean", *metric_keys]
     mean = {key: float(np.mean([e[key] for e in episodes])) for key in keys}
@@ -129,27 +133,27 @@ class _StopFlag:
             signal.signal(sig, handler)
 
 
-def _count_episodes(c: Counters, transition, num_envs: int, logger, env_steps: int) -> None:
+def _count_episodes(counters: Counters, transition, num_envs: int, logger, env_steps: int) -> None:
     """Per-env running return and length; an ended episode is logged and counted."""
     rewards = transition["next", "reward"].reshape(num_envs, -1).sum(-1).tolist()
     dones = transition["next", "done"].reshape(num_envs, -1).any(-1).tolist()
     if num_envs == 1:
-        c.episode_return += rewards[0]
-        c.episode_length += 1
+        counters.episode_return += rewards[0]
+        counters.episode_length += 1
         if dones[0]:
-            logger.log("train", {"episode_return": c.episode_return,
-                                 "episode_length": c.episode_length}, env_steps)
-            c.episodes += 1
-            c.episode_return, c.episode_length = 0.0, 0
+            logger.log("train", {"episode_return": counters.episode_return,
+                                 "episode_length": counters.episode_length}, env_steps)
+            counters.episodes += 1
+            counters.episode_return, counters.episode_length = 0.0, 0
         return
     for i, (reward, done) in enumerate(zip(rewards, dones)):
-        c.episode_return[i] += reward
-        c.episode_length[i] += 1
+        counters.episode_return[i] += reward
+        counters.episode_length[i] += 1
         if done:
-            logger.log("train", {"episode_return": c.episode_return[i],
-                                 "episode_length": c.episode_length[i]}, env_steps)
-            c.episodes += 1
-            c.episode_return[i], c.episode_length[i] = 0.0, 0
+            logger.log("train", {"episode_return": counters.episode_return[i],
+                                 "episode_length": counters.episode_length[i]}, env_steps)
+            counters.episodes += 1
+            counters.episode_return[i], counters.episode_length[i] = 0.0, 0
 
 
 def train(cfg: DictConfig, run_dir: Path, variant: str = "") -> dict:
@@ -176,56 +180,46 @@ def train(cfg: DictConfig, run_dir: Path, variant: str = "") -> dict:
         return summary
 
 
-def make_training_env(task_cfg, seed: int, num_envs: int):
-    """One env, or `num_envs` copies stepped as a batch (TorchRL SerialEnv, seeds seed..seed+n-1)
-    for vectorised collection; the evaluation env is always a single one."""
-    if num_envs == 1:
-        return tasks.make(task_cfg, seed=seed)
-    return SerialEnv(num_envs, [partial(tasks.make, task_cfg, seed=seed + i) for i in range(num_envs)])
-
-
-def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
+def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
     torch.set_num_threads(int(cfg.threads))
+    logging.getLogger("torchrl").setLevel(logging.WARNING)  # per-buffer INFO lines drown the bar
     seed_everything(int(cfg.seed))
-    budget, task_cfg, num_envs = cfg.budget, cfg.task, int(cfg.num_envs)
-    env = make_training_env(task_cfg, int(cfg.seed), num_envs)
+    budget, num_envs, seed = cfg.budget, int(cfg.num_envs), int(cfg.seed)
+    info = tasks.info(cfg.task)
+    env = tasks.make(cfg.task, seed=seed, num_envs=num_envs)
     if num_envs > 1:
-        c.episode_return, c.episode_length = [0.0] * num_envs, [0] * num_envs
-    eval_env = tasks.make(task_cfg, seed=int(cfg.seed) + EVAL_SEED_OFFSET, evaluation=True)
-    algo = algos.build(cfg.algo, eval_env.observation_spec, eval_env.action_spec, workdir=record.dir)
+        counters.episode_return, counters.episode_length = [0.0] * num_envs, [0] * num_envs
+    eval_env = tasks.make(cfg.task, seed=seed + EVAL_SEED_OFFSET, evaluation=True)
+    algo = algos.build(cfg.algo, eval_env.observation_spec, eval_env.action_spec,
+                       workdir=record.dir, pretrained=pretrained.load(cfg.algo))
     logger = MetricLogger(cfg.logger, record.dir, identity)
-    metric_keys = list(task_cfg.metrics)
-    if task_cfg.get("method") == "psl":
-        metric_keys += list(task_cfg.psl.metrics)
-    action_repeat = int(task_cfg.get("action_repeat", 1))
-    run_eval = partial(evaluate, eval_env, algo, int(budget.eval_episodes),
-                       int(task_cfg.get("eval_max_episode_steps", task_cfg.max_episode_steps)), metric_keys,
-                       int(cfg.seed) + EVAL_SEED_OFFSET)
+    run_eval = partial(evaluate, eval_env, info, algo, int(budget.eval_episodes),
+                       seed + EVAL_SEED_OFFSET)
+    total = int(budget.total_steps)
 
     def log_eval():
-        final = c.env_steps >= int(budget.total_steps)
+        final = counters.env_steps >= total
         traces = [] if final else None   # the final policy's paths, for trajectory plots
-        row = {"frames": c.env_steps * action_repeat, "env_steps": c.env_steps, "updates": c.updates,
-               "episodes": c.episodes, "wall_s": round(c.wall_s, 3), **run_eval(traces=traces)}
+        row = {"frames": counters.env_steps * info.action_repeat, "env_steps": counters.env_steps,
+               "updates": counters.updates, "episodes": counters.episodes,
+               "wall_s": round(counters.wall_s, 3), **run_eval(traces=traces)}
         if traces:
             atomic_write(record.dir / TRAJECTORIES, rows_to_csv(traces, leading=tuple(traces[0])))
         record.eval_rows.append(row)
-        logger.log("eval", row, c.env_steps)
-        c.next_eval += int(budget.eval_every)
+        logger.log("eval", row, counters.env_steps)
+        counters.next_eval += int(budget.eval_every)
         record.flush_tables()
 
     def checkpoint(carry):
-        env_state = env.get_state() if hasattr(env, "get_state") else None
-        record.save_checkpoint({"counters": asdict(c), "algo": algo.state_dict(), "env": env_state,
-                                "carry": carry, "rng": rng_states()})
+        record.save_checkpoint({"counters": asdict(counters), "algo": algo.state_dict(),
+                                "env": env.get_state(), "carry": carry, "rng": rng_states()})
 
     state = record.load_checkpoint()
     if state is not None:  # resume exactly where the checkpoint left off
         record.restore_tables(state)
-        c.__dict__.update(state["counters"])
+        counters.__dict__.update(state["counters"])
         algo.load_state_dict(state["algo"])
-        if state["env"] is not None:
-            env.set_state(state["env"])
+        env.set_state(state["env"])
         td = state["carry"]
         restore_rng_states(state["rng"])
     else:
@@ -233,48 +227,51 @@ def _train(cfg, record: RunRecord, c: Counters, identity: dict) -> dict:
         log_eval()  # the untrained policy is the first point of every curve
         checkpoint(td)
 
-    total = int(budget.total_steps)
-    started = time.perf_counter() - c.wall_s
-    with _StopFlag() as stop, tqdm(total=total, initial=c.env_steps, unit="step", dynamic_ncols=True,
-                                   disable=not cfg.progress, desc=identity["task"]) as bar:
-        while algo.learns and c.env_steps < total and not stop.requested:
-            frames = []
+    started = time.perf_counter() - counters.wall_s
+    with _StopFlag() as stop, tqdm(total=total, initial=counters.env_steps, unit="step",
+                                   dynamic_ncols=True, disable=not cfg.progress,
+                                   desc=identity["task"]) as bar:
+        while algo.learns and counters.env_steps < total and not stop.requested:
+            # `frames_per_batch` transitions between two updates, over all envs of a batch.
+            transitions = []
             steps = min(math.ceil(algo.frames_per_batch / num_envs),
-                        math.ceil((total - c.env_steps) / num_envs))
+                        math.ceil((total - counters.env_steps) / num_envs))
             for _ in range(steps):
                 td = algo.act(td, explore=True)
                 transition, td = env.step_and_maybe_reset(td)
-                frames.append(transition)
-                _count_episodes(c, transition, num_envs, logger, c.env_steps)
-            batch = torch.stack(frames, dim=-1)  # [num_envs,] time: time is the last batch dim
+                transitions.append(transition)
+                _count_episodes(counters, transition, num_envs, logger, counters.env_steps)
+            batch = torch.stack(transitions, dim=-1)  # [num_envs,] time: time is the last batch dim
             metrics = algo.update(batch)
             if not all(math.isfinite(v) for v in metrics.values()):
-                raise Diverged(f"non-finite training scalars at step {c.env_steps}: {metrics}")
-            c.env_steps += len(frames) * num_envs
-            c.updates = algo.updates
-            c.wall_s = time.perf_counter() - started
-            bar.update(len(frames) * num_envs)
-            if c.env_steps >= c.next_train_log:
-                row = {"env_steps": c.env_steps, "updates": c.updates, "episodes": c.episodes,
-                       "fps": round(c.env_steps / max(c.wall_s, 1e-9), 1), **metrics}
+                raise Diverged(f"non-finite training scalars at step {counters.env_steps}: "
+                               f"{metrics}")
+            counters.env_steps += len(transitions) * num_envs
+            counters.updates = algo.updates
+            counters.wall_s = time.perf_counter() - started
+            bar.update(len(transitions) * num_envs)
+            if counters.env_steps >= counters.next_train_log:
+                row = {"env_steps": counters.env_steps, "updates": counters.updates,
+                       "episodes": counters.episodes,
+                       "fps": round(counters.env_steps / max(counters.wall_s, 1e-9), 1), **metrics}
                 record.train_rows.append(row)
-                logger.log("train", row, c.env_steps)
-                c.next_train_log += int(budget.train_log_every)
-            if c.env_steps >= c.next_eval or c.env_steps >= total:
+                logger.log("train", row, counters.env_steps)
+                counters.next_train_log += int(budget.train_log_every)
+            if counters.env_steps >= counters.next_eval or counters.env_steps >= total:
                 log_eval()
                 checkpoint(td)
-    c.wall_s = time.perf_counter() - started
+    counters.wall_s = time.perf_counter() - started
     if stop.requested:
         checkpoint(td)
         status = "interrupted"
     else:
         status = "completed"
     final = record.eval_rows[-1] if record.eval_rows else {}
-    summary = dict(status=status, **identity, final_metric=task_cfg.final_metric,
+    summary = dict(status=status, **identity, final_metric=info.final_metric,
                    final_metrics={k: v for k, v in final.items() if k not in ("wall_s",)},
-                   metric_goals=OmegaConf.to_container(task_cfg.metric_goals),
-                   env_steps=c.env_steps, frames=c.env_steps * action_repeat, episodes=c.episodes,
-                   updates=c.updates, wall_s=round(c.wall_s, 3))
+                   metric_goals=dict(info.metric_goals), env_steps=counters.env_steps,
+                   frames=counters.env_steps * info.action_repeat, episodes=counters.episodes,
+                   updates=counters.updates, wall_s=round(counters.wall_s, 3))
     record.flush_tables()
     record.write_summary(**summary)
     logger.close()

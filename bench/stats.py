@@ -11,8 +11,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from rliable import library as rly
-from rliable import metrics as rly_metrics
 
 BOOTSTRAP_REPS = 2000
 BOOTSTRAP_SEED = 0  # CIs are part of committed tables: the same records give the same CIs
@@ -33,14 +31,19 @@ def estimate(scores, reps: int = BOOTSTRAP_REPS, seed: int = BOOTSTRAP_SEED) -> 
 
     With one task the stratified bootstrap resamples runs; rliable takes (runs x tasks) matrices.
     """
+    # rliable is imported here: it pulls in arch, statsmodels and scipy.stats (about a second),
+    # which importing bench.stats for load_runs alone need not pay.
+    from rliable import library as rly
+    from rliable import metrics as rly_metrics
+
     scores = np.asarray(scores, dtype=np.float64).reshape(-1, 1)
 
     def aggregates(x):
         return np.array([rly_metrics.aggregate_iqm(x), rly_metrics.aggregate_mean(x)])
 
-    # rliable draws its resampling indices from NumPy's global RNG (StratifiedBootstrap.update_indices
-    # calls np.random.choice; its random_state argument does not reach them), so the global RNG is
-    # seeded here and put back afterwards.
+    # rliable draws its resampling indices from NumPy's global RNG
+    # (StratifiedBootstrap.update_indices calls np.random.choice; its random_state argument does
+    # not reach them), so the global RNG is seeded here and put back afterwards.
     saved = np.random.get_state()
     np.random.seed(seed)
     try:

@@ -13,9 +13,17 @@ from omegaconf import DictConfig, OmegaConf
 from bench.config import CONF_DIR, ConfigError, validate_command_line
 from bench.runner import train
 
-# "algo.lr=0.0001,budget=smoke" -> "algo.lr=0.0001,budget=smoke/"; nothing for a plain run.
-OmegaConf.register_new_resolver("variant", lambda dirname: f"{dirname}/" if dirname else "",
-                                replace=True)
+
+def variant_folder(override_dirname: str) -> str:
+    """The `variant` resolver of conf/config.yaml's run folders: "algo.lr=0.0001,budget=smoke"
+    -> "algo.lr=0.0001,budget=smoke/"; nothing for a plain run."""
+    return f"{override_dirname}/" if override_dirname else ""
+
+
+def setup() -> None:
+    """What bench.train needs before Hydra composes its config. Hydra hands the registered
+    resolvers on to launcher workers (joblib, submitit, ray) with its own state."""
+    OmegaConf.register_new_resolver("variant", variant_folder, replace=True)
 
 
 def summary_line(summary: dict, run_dir: Path) -> str:
@@ -26,7 +34,8 @@ def summary_line(summary: dict, run_dir: Path) -> str:
     if rate is not None and not math.isnan(rate):  # NaN: the task has no success notion
         shown.append(f"success_rate={rate:.2f}")
     head = f"{summary['status']}: {summary['task']} {summary['algo']} seed={summary['seed']}"
-    tail = f"env_steps={summary.get('env_steps', 0)} wall={summary.get('wall_s', 0):.0f}s -> {run_dir}"
+    tail = (f"env_steps={summary.get('env_steps', 0)} wall={summary.get('wall_s', 0):.0f}s "
+            f"-> {run_dir}")
     if summary["status"] in ("failed", "diverged"):
         return f"{head}: {summary['error']} ({tail})"
     return " ".join([head + ":", *shown, f"({tail})"])
@@ -45,8 +54,9 @@ def config_changes(old: DictConfig, new: DictConfig, prefix: str = "") -> list[s
     return changed
 
 
-# Settings of the machine or of reporting, not of the run: a run may resume with others (threads).
-RESOURCE_KEYS = ("progress", "threads", "table", "sweeps")  # table, sweeps: how results are reported and scheduled
+# Settings of the machine (threads, progress) or of how results are reported and scheduled
+# (table, sweeps), not of the run: a run may resume with others.
+RESOURCE_KEYS = ("progress", "threads", "table", "sweeps")
 
 
 @hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
@@ -68,6 +78,7 @@ def main(cfg: DictConfig) -> None:
 
 
 def cli() -> None:
+    setup()
     try:
         validate_command_line(sys.argv[1:])
     except ConfigError as error:

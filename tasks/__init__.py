@@ -1,7 +1,8 @@
-"""Task adapters. `make(task_cfg, seed)` returns a TorchRL env; one module per task family.
+"""Task adapters: one module per task family, behind the contract in `tasks.base`.
 
-A family module exposes `make(task_cfg, seed, evaluation) -> EnvBase` and `OBS_MODES`. Families
-are imported lazily so that using one simulator never imports the others.
+`make(task_cfg, seed)` returns a TorchRL env, `info(task_cfg)` what the runner may know of the
+task (`tasks.base.TaskInfo`). Families are imported lazily so that using one simulator never
+imports the others.
 """
 from __future__ import annotations
 
@@ -12,8 +13,8 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc", "gym": "tasks.gym", "kelo": "tasks.kelo_fr3",
-            "robosuite": "tasks.robosuite", "metaworld": "tasks.metaworld", "kitchen": "tasks.kitchen",
-            "obstructed": "tasks.obstructed"}
+            "robosuite": "tasks.robosuite", "metaworld": "tasks.metaworld",
+            "kitchen": "tasks.kitchen", "obstructed": "tasks.obstructed"}
 
 
 class TaskConfigError(ValueError):
@@ -26,10 +27,19 @@ def plain(cfg) -> dict:
     return OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
 
 
+def register(family: str, module) -> None:
+    """Add a task family: `module` (a module or its dotted name) keeps the contract in
+    `tasks.base`. The project's own families are listed in FAMILIES; a user's (or a test's) task
+    joins them here without editing this package."""
+    FAMILIES[family] = module
+
+
 def family_module(family: str):
     if family not in FAMILIES:
-        raise TaskConfigError(f"unknown task family {family!r}; valid: {', '.join(sorted(FAMILIES))}")
-    return importlib.import_module(FAMILIES[family])
+        raise TaskConfigError(f"unknown task family {family!r}; "
+                              f"valid: {', '.join(sorted(FAMILIES))}")
+    module = FAMILIES[family]
+    return importlib.import_module(module) if isinstance(module, str) else module
 
 
 def check(task_cfg) -> None:
@@ -43,7 +53,23 @@ def check(task_cfg) -> None:
         module.check(task_cfg)
 
 
-def make(task_cfg, seed: int, evaluation: bool = False):
-    """The env for one run (training) or its evaluation twin (held-out episodes, own seed)."""
+def info(task_cfg):
+    """The task's declared `TaskInfo`: its metrics and goals, evaluation cases, trace columns."""
+    from tasks.base import default_info
+    cfg = plain(task_cfg)
+    module = family_module(cfg["family"])
+    return module.info(cfg) if hasattr(module, "info") else default_info(cfg, module.OBS_MODES)
+
+
+def make(task_cfg, seed: int, evaluation: bool = False, num_envs: int = 1):
+    """The env for one run (training) or its evaluation twin (held-out episodes, own seed); with
+    `num_envs` > 1, that many copies stepped as a batch (seeds seed..seed+num_envs-1)."""
     check(task_cfg)
-    return family_module(task_cfg["family"]).make(task_cfg, seed=seed, evaluation=evaluation)
+    build = family_module(task_cfg["family"]).make
+    if num_envs == 1:
+        return build(task_cfg, seed=seed, evaluation=evaluation)
+    from functools import partial
+
+    from tasks.base import VectorTask
+    return VectorTask(num_envs, [partial(build, task_cfg, seed=seed + i, evaluation=evaluation)
+                                 for i in range(num_envs)])

@@ -5,22 +5,22 @@ each a config value. Frames stay uint8 channels-first; learners scale them.
 """
 from __future__ import annotations
 
-import os
-
 import dm_env
-import mujoco
-import numpy as np
+from dm_control import suite
+from dm_control.rl import control
+from dm_control.suite.wrappers import pixels
+from torchrl.envs import CatTensors, DoubleToFloat, PermuteTransform
+from torchrl.envs.libs.dm_control import DMControlWrapper
 
-os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering through Mesa; set before dm_control
-
-from dm_control import suite  # noqa: E402
-from dm_control.rl import control  # noqa: E402
-from dm_control.suite.wrappers import pixels  # noqa: E402
-from omegaconf import DictConfig, OmegaConf  # noqa: E402
-from torchrl.envs import CatFrames, CatTensors, DoubleToFloat, PermuteTransform, TransformedEnv  # noqa: E402
-from torchrl.envs.libs.dm_control import DMControlWrapper  # noqa: E402
-
-from tasks import TaskConfigError, render  # noqa: E402
+from tasks import TaskConfigError, plain, render
+from tasks.base import (
+    Resumable,
+    Stacked,
+    TaskInfo,
+    default_info,
+    mujoco_state,
+    set_mujoco_state,
+)
 
 OBS_MODES = ("state", "fixed")
 
@@ -59,41 +59,31 @@ class ActionRepeat(dm_env.Environment):
 
 
 class DMCWrapper(DMControlWrapper):
-    """TorchRL's wrapper, also accepting the action-repeated env (it checks for dm_control types)."""
+    """TorchRL's wrapper, also accepting the action-repeated env (it checks for dm_control types),
+    and resumable mid-episode: the simulator's integration state, the task's random stream and
+    the episode's step count are saved and restored."""
 
     def _check_kwargs(self, kwargs):
         if not isinstance(kwargs.get("env"), (ActionRepeat, pixels.Wrapper)):
             raise TypeError("DMCWrapper wraps an ActionRepeat or pixels.Wrapper env")
 
-
-class DMCEnv(TransformedEnv):
-    """A DMC task that a run can checkpoint mid-episode: the simulator's full integration state,
-    the task's random stream, the step count and the frame stack are saved and restored."""
-
     def _control_env(self) -> control.Environment:
-        env = self.base_env._env
-        while not isinstance(env, control.Environment):
+        env = self._env
+        while not isinstance(env, control.Environment):   # below the pixel and repeat wrappers
             env = env._env
         return env
 
     def get_state(self) -> dict:
         env = self._control_env()
-        model, data = env.physics.model.ptr, env.physics.data.ptr
-        physics = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_INTEGRATION))
-        mujoco.mj_getState(model, data, physics, mujoco.mjtState.mjSTATE_INTEGRATION)
-        return {"physics": physics, "random": env.task.random.get_state(),
-                "step_count": env._step_count, "reset_next_step": env._reset_next_step,
-                "transform": {k: v.clone() for k, v in self.transform.state_dict().items()}}
+        return {"physics": mujoco_state(env.physics.model.ptr, env.physics.data.ptr),
+                "random": env.task.random.get_state(), "step_count": env._step_count,
+                "reset_next_step": env._reset_next_step}
 
     def set_state(self, state: dict) -> None:
-        self.reset()  # sizes the frame-stack buffer; everything reset touched is overwritten below
         env = self._control_env()
-        model, data = env.physics.model.ptr, env.physics.data.ptr
-        mujoco.mj_setState(model, data, state["physics"], mujoco.mjtState.mjSTATE_INTEGRATION)
-        mujoco.mj_forward(model, data)
+        set_mujoco_state(env.physics.model.ptr, env.physics.data.ptr, state["physics"])
         env.task.random.set_state(state["random"])
         env._step_count, env._reset_next_step = state["step_count"], state["reset_next_step"]
-        self.transform.load_state_dict(state["transform"])
 
 
 TASKS = {f"{domain}_{task}": (domain, task) for domain, task in suite.ALL_TASKS}
@@ -117,29 +107,35 @@ def check(cfg) -> None:
                                   f"{', '.join(map(str, range(cameras)))}")
 
 
+def camera(cfg: dict) -> int:
+    """The pixels' camera: `task.camera_id`, or DrQ-v2's choice (2 for quadruped, else 0)."""
+    if cfg["camera_id"] is not None:
+        return int(cfg["camera_id"])
+    return 2 if TASKS[cfg["name"]][0] == "quadruped" else 0
+
+
+def info(cfg: dict) -> TaskInfo:
+    return default_info(cfg, OBS_MODES, has_success=False)   # DMC tasks have no success notion
+
+
 def make(cfg, seed: int, evaluation: bool = False):
-    if isinstance(cfg, DictConfig):
-        cfg = OmegaConf.to_container(cfg, resolve=True)
+    cfg = plain(cfg)
     domain, task = TASKS[cfg["name"]]
     env = ActionRepeat(suite.load(domain, task, task_kwargs={"random": seed}),
                        int(cfg["action_repeat"]))
     if cfg["obs"] == "fixed":
         # Model-side settings must precede the first render, which creates the GL context.
         render.apply_to_model(env.physics.model.ptr, cfg["render"], int(cfg["image_size"]))
-        camera = cfg["camera_id"] if cfg["camera_id"] is not None else (2 if domain == "quadruped" else 0)
         env = pixels.Wrapper(env, pixels_only=True, render_kwargs={
-            "height": cfg["image_size"], "width": cfg["image_size"], "camera_id": camera,
+            "height": cfg["image_size"], "width": cfg["image_size"], "camera_id": camera(cfg),
             "render_flag_overrides": render.render_flag_overrides(cfg["render"])})
     wrapped = DMCWrapper(env)
     if cfg["obs"] == "fixed":
-        transforms = [PermuteTransform((-1, -3, -2), in_keys=["pixels"]),        # HWC -> CHW
-                      CatFrames(N=int(cfg["frame_stack"]), dim=-3, in_keys=["pixels"])]
+        out = Stacked(wrapped, int(cfg["frame_stack"]),
+                      transforms=[PermuteTransform((-1, -3, -2), in_keys=["pixels"])])  # HWC -> CHW
     else:
         state_keys = list(wrapped.observation_spec.keys())
-        transforms = [CatTensors(in_keys=state_keys, out_key="observation", del_keys=True),
-                      DoubleToFloat()]
-    out = DMCEnv(wrapped)
-    for transform in transforms:
-        out.append_transform(transform)
+        out = Resumable(wrapped, [CatTensors(in_keys=state_keys, out_key="observation",
+                                             del_keys=True), DoubleToFloat()])
     out.set_seed(seed)
     return out

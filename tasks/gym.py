@@ -7,17 +7,41 @@ The episode limit is gymnasium's own (TimeLimit, 1000 steps), reported as trunca
 from __future__ import annotations
 
 import gymnasium
-from omegaconf import DictConfig, OmegaConf
-from torchrl.envs import DoubleToFloat, GymWrapper, TransformedEnv
+from torchrl.envs import DoubleToFloat, GymWrapper
 
-from tasks import TaskConfigError
+from tasks import TaskConfigError, plain
+from tasks.base import Resumable, TaskInfo, default_info, mujoco_state, set_mujoco_state
 
 OBS_MODES = ("state",)
+# What gymnasium.make's wrappers keep of an episode: TimeLimit's clock, OrderEnforcing's flag
+# (PassiveEnvChecker's flags only decide whether a step is checked, never what it returns).
+WRAPPER_EPISODE_ATTRS = ("_elapsed_steps", "_has_reset")
+
+
+class GymTask(GymWrapper):
+    """TorchRL's gymnasium wrapper, resumable mid-episode: the simulator's integration state, the
+    env's random stream (reset noise) and the wrappers' episode state are saved and restored.
+    TorchRL's wrapper itself keeps nothing of an episode."""
+
+    def get_state(self) -> dict:
+        sim = self._env.unwrapped
+        return {"physics": mujoco_state(sim.model, sim.data),
+                "random": sim.np_random.bit_generator.state,
+                "wrappers": {name: self._env.get_wrapper_attr(name)
+                             for name in WRAPPER_EPISODE_ATTRS if self._env.has_wrapper_attr(name)}}
+
+    def set_state(self, state: dict) -> None:
+        sim = self._env.unwrapped
+        set_mujoco_state(sim.model, sim.data, state["physics"])
+        sim.np_random.bit_generator.state = state["random"]
+        for name, value in state["wrappers"].items():
+            self._env.set_wrapper_attr(name, value)
 
 
 def mujoco_env_ids() -> list[str]:
     return sorted(env_id for env_id, spec in gymnasium.registry.items()
-                  if isinstance(spec.entry_point, str) and spec.entry_point.startswith("gymnasium.envs.mujoco"))
+                  if isinstance(spec.entry_point, str)
+                  and spec.entry_point.startswith("gymnasium.envs.mujoco"))
 
 
 def check(cfg) -> None:
@@ -26,9 +50,11 @@ def check(cfg) -> None:
                               f"{', '.join(mujoco_env_ids())}")
 
 
+def info(cfg: dict) -> TaskInfo:
+    return default_info(cfg, OBS_MODES, has_success=False)   # locomotion has no success notion
+
+
 def make(cfg, seed: int, evaluation: bool = False):
-    if isinstance(cfg, DictConfig):
-        cfg = OmegaConf.to_container(cfg, resolve=True)
-    env = TransformedEnv(GymWrapper(gymnasium.make(cfg["env_id"])), DoubleToFloat())
+    env = Resumable(GymTask(gymnasium.make(plain(cfg)["env_id"])), [DoubleToFloat()])
     env.set_seed(seed)
     return env

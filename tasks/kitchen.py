@@ -7,8 +7,9 @@ conditions, with end-effector control and a wrist camera added here, as PSL used
 - Control: a 7-d end-effector action, (dx, dy, dz) in world metres and (rx, ry, rz) an axis-angle
   rotation, each at most `pos_step`/`rot_step` per step, then the gripper (-1 open, +1 closed).
   The action moves a persistent end-effector target; damped least-squares IK (one Jacobian per
-  control step) turns the pose error into targets for the arm's joint position servos, which run for the upstream 40 x 2 ms per step (12.5 Hz). Upstream's own
-  action is joint velocities only; PSL found end-effector control essential.
+  control step) turns the pose error into targets for the arm's joint position servos, which
+  run for the upstream 40 x 2 ms per step (12.5 Hz). Upstream's own action is joint velocities
+  only; PSL found end-effector control essential.
 - Tasks: each stage is an element's joints within upstream's BONUS_THRESH (0.3) of its goal.
   Upstream exposes seven elements; the bottom-right and top-right burners, which upstream does
   not, get the same goal as its two burners ([-0.88, -0.01] for knob and flame: every knob has
@@ -33,7 +34,10 @@ from gymnasium_robotics.envs.franka_kitchen.kitchen_env import (
     OBS_ELEMENT_INDICES,
 )
 
-from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
+from tasks import manipulation
+from tasks.manipulation import Scene, check_task, free_body_poses, make_env, pose
+
+OBS_MODES, info = manipulation.OBS_MODES, manipulation.info   # this family's: the suites' shared
 from tasks.psl import plans
 
 gymnasium.register_envs(gymnasium_robotics)
@@ -41,12 +45,15 @@ gymnasium.register_envs(gymnasium_robotics)
 # stage -> (qpos indices, goal): upstream's elements under PSL's names, then the ones added here.
 ELEMENTS = {
     "open microwave": (OBS_ELEMENT_INDICES["microwave"], OBS_ELEMENT_GOALS["microwave"]),
-    "open slide cabinet": (OBS_ELEMENT_INDICES["slide cabinet"], OBS_ELEMENT_GOALS["slide cabinet"]),
+    "open slide cabinet": (OBS_ELEMENT_INDICES["slide cabinet"],
+                           OBS_ELEMENT_GOALS["slide cabinet"]),
     "turn light switch": (OBS_ELEMENT_INDICES["light switch"], OBS_ELEMENT_GOALS["light switch"]),
     "turn top left burner": (OBS_ELEMENT_INDICES["top burner"], OBS_ELEMENT_GOALS["top burner"]),
-    "turn bottom left burner": (OBS_ELEMENT_INDICES["bottom burner"], OBS_ELEMENT_GOALS["bottom burner"]),
+    "turn bottom left burner": (OBS_ELEMENT_INDICES["bottom burner"],
+                                OBS_ELEMENT_GOALS["bottom burner"]),
     "push kettle": (OBS_ELEMENT_INDICES["kettle"], OBS_ELEMENT_GOALS["kettle"]),
-    "open hinge cabinet": (OBS_ELEMENT_INDICES["hinge cabinet"], OBS_ELEMENT_GOALS["hinge cabinet"]),
+    "open hinge cabinet": (OBS_ELEMENT_INDICES["hinge cabinet"],
+                           OBS_ELEMENT_GOALS["hinge cabinet"]),
     "turn bottom right burner": (np.array([9, 10]), OBS_ELEMENT_GOALS["bottom burner"]),
     "turn top right burner": (np.array([13, 14]), OBS_ELEMENT_GOALS["bottom burner"]),
     "close microwave": (OBS_ELEMENT_INDICES["microwave"], np.array([0.0])),
@@ -70,10 +77,12 @@ def _build_model() -> tuple[mujoco.MjModel, np.ndarray]:
     # Beside the hand, 6 cm off the fingers' closing axis, looking down the fingers.
     hand.add_camera(name="wrist", pos=[0.045, -0.045, 0.09], fovy=75.0,
                     quat=_look_quat(forward=[-0.25, 0.25, 1.0], up=[0.707, -0.707, 0.0]))
-    # Upstream's default render view (azimuth 70 deg), and its mirror image for a second calibrated view.
+    # Upstream's default render view (azimuth 70 deg), and its mirror image for a second
+    # calibrated view.
     lookat, distance, elevation = np.array([-0.2, 0.5, 2.0]), 2.2, np.deg2rad(-35.0)
     for name, azimuth in (("overview", np.deg2rad(70.0)), ("overview_right", np.deg2rad(110.0))):
-        forward = np.array([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth), np.sin(elevation)])
+        forward = np.array([np.cos(elevation) * np.cos(azimuth),
+                            np.cos(elevation) * np.sin(azimuth), np.sin(elevation)])
         spec.worldbody.add_camera(name=name, pos=lookat - distance * forward, fovy=45.0,
                                   quat=_look_quat(forward=forward, up=[0.0, 0.0, 1.0]))
     return spec.compile(), upstream.robot_env.init_qpos.copy()
@@ -103,11 +112,12 @@ class KitchenScene(Scene):
         self.arm_joints = tuple(self.model.joint(j).name for j in range(7))
         self.ctrl_low, self.ctrl_high = self.model.actuator_ctrlrange.T
         self.completed: set[str] = set()
-        sites = ("microhandle_site", "slide_site", "light_site", "knob1_site", "knob2_site", "knob3_site",
-                 "knob4_site", "hinge_site1", "hinge_site2", "kettle_site")
-        self.handle_sites = {name: self.model.site(name).id for name in sites}   # what the stages act on
+        sites = ("microhandle_site", "slide_site", "light_site", "knob1_site", "knob2_site",
+                 "knob3_site", "knob4_site", "hinge_site1", "hinge_site2", "kettle_site")
+        # What the stages act on.
+        self.handle_sites = {name: self.model.site(name).id for name in sites}
 
-    def reset(self, seed: int) -> None:   # upstream's start state is fixed; `seed` has nothing to draw
+    def reset(self, seed: int) -> None:   # upstream's start is fixed: `seed` has nothing to draw
         mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[:] = self.init_qpos
         mujoco.mj_forward(self.model, self.data)
@@ -121,13 +131,15 @@ class KitchenScene(Scene):
 
     def _arm_targets(self, delta: np.ndarray) -> np.ndarray:
         """Joint targets that move the end effector by `delta` (6,): damped least squares, solved
-        again without the joints it would push past their limits (upstream starts joint 2 at one)."""
+        again without the joints it would push past their limits (upstream starts joint 2 at
+        one)."""
         jacp, jacr = np.zeros((3, self.model.nv)), np.zeros((3, self.model.nv))
         mujoco.mj_jacSite(self.model, self.data, jacp, jacr, self.ee_site)
         jacobian, q = np.vstack([jacp, jacr])[:, ARM], self.data.qpos[ARM]
         low, high = self.model.jnt_range[ARM].T
         for _ in range(2):
-            dq = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + self.damping ** 2 * np.eye(6), delta)
+            damped = jacobian @ jacobian.T + self.damping ** 2 * np.eye(6)
+            dq = jacobian.T @ np.linalg.solve(damped, delta)
             blocked = ((q + dq < low) & (dq < 0)) | ((q + dq > high) & (dq > 0))
             if not blocked.any():
                 break
@@ -138,8 +150,10 @@ class KitchenScene(Scene):
         """Move the end-effector target by the action; return the pose error (6,) to close. The
         target persists across steps, so servo lag and gravity sag are made up for, not kept."""
         position, quat = self._ee_pose()
-        self.target_pos = position + np.clip(self.target_pos + action[:3] * self.pos_step - position,
-                                             -2 * self.pos_step, 2 * self.pos_step)   # no wind-up when blocked
+        # No wind-up when blocked: the target stays within two steps of the hand.
+        wanted = self.target_pos + action[:3] * self.pos_step
+        self.target_pos = position + np.clip(wanted - position, -2 * self.pos_step,
+                                             2 * self.pos_step)
         turn = np.empty(4)
         mujoco.mju_axisAngle2Quat(turn, action[3:6] / max(np.linalg.norm(action[3:6]), 1e-9),
                                   np.linalg.norm(action[3:6]) * self.rot_step)
@@ -168,10 +182,12 @@ class KitchenScene(Scene):
         return bool(np.linalg.norm(self.data.qpos[indices] - goal) < BONUS_THRESH)
 
     def state(self) -> np.ndarray:   # upstream's 59-d observation, without its injected noise
-        return np.concatenate([self.data.qpos[:9], self.data.qvel[:9], self.data.qpos[9:], self.data.qvel[9:]])
+        qpos, qvel = self.data.qpos, self.data.qvel
+        return np.concatenate([qpos[:9], qvel[:9], qpos[9:], qvel[9:]])
 
     def proprio(self) -> np.ndarray:
-        return np.concatenate([self.data.qpos[:9], self.data.qvel[:9], self.data.site_xpos[self.ee_site]])
+        return np.concatenate([self.data.qpos[:9], self.data.qvel[:9],
+                               self.data.site_xpos[self.ee_site]])
 
     def stage_flags(self) -> list[bool]:
         return [self._holds(stage) for stage in self.stages]
@@ -181,7 +197,8 @@ class KitchenScene(Scene):
 
     def objects(self) -> dict[str, np.ndarray]:
         return {**free_body_poses(self.model, self.data),
-                **{name: pose(self.data.site_xpos[site]) for name, site in self.handle_sites.items()}}
+                **{name: pose(self.data.site_xpos[site])
+                   for name, site in self.handle_sites.items()}}
 
     def arm_action(self, position_error, rotation_error, gripper) -> np.ndarray:
         return np.concatenate([np.clip(position_error / self.pos_step, -1, 1),

@@ -17,7 +17,10 @@ import mujoco
 import numpy as np
 from metaworld.env_dict import ALL_V3_ENVIRONMENTS
 
-from tasks.manipulation import OBS_MODES, Scene, check_task, free_body_poses, make_env, pose  # noqa: F401
+from tasks import manipulation
+from tasks.manipulation import Scene, check_task, free_body_poses, make_env, pose
+
+OBS_MODES, info = manipulation.OBS_MODES, manipulation.info   # this family's: the suites' shared
 from tasks.psl import plans
 
 TASKS = sorted(name.removesuffix("-v3").replace("-", "_") for name in ALL_V3_ENVIRONMENTS)
@@ -30,9 +33,10 @@ def env_name(task: str) -> str:
 
 class MetaWorldScene(Scene):
     def __init__(self, cfg: dict):
-        # `seed` here fixes MT1's set of 50 goals (the benchmark); episodes draw from it by the run's seed.
-        self.env = gymnasium.make("Meta-World/MT1", env_name=env_name(cfg["name"]), seed=int(cfg["goal_set_seed"]),
-                                  disable_env_checker=True)
+        # `seed` here fixes MT1's set of 50 goals (the benchmark); episodes draw from it by the
+        # run's seed.
+        self.env = gymnasium.make("Meta-World/MT1", env_name=env_name(cfg["name"]),
+                                  seed=int(cfg["goal_set_seed"]), disable_env_checker=True)
         self.sawyer = self.env.unwrapped
         self.model, self.data = self.sawyer.model, self.sawyer.data
         self.action_low = self.env.action_space.low.astype(np.float64)
@@ -45,7 +49,8 @@ class MetaWorldScene(Scene):
         self._obs, self._info = None, {}
 
     def reset(self, seed: int) -> None:
-        # The task (goal) is drawn from the env's generator before reset(seed=) reseeds it: seed both.
+        # The task (goal) is drawn from the env's generator before reset(seed=) reseeds it: seed
+        # both.
         self.sawyer.np_random = np.random.default_rng(seed)
         self._obs, _ = self.env.reset(seed=seed)
         self._info = {}
@@ -85,11 +90,13 @@ class MetaWorldScene(Scene):
         self._obs = self.sawyer._get_obs()
 
     def extra_state(self) -> dict:
-        # Meta-World keeps its episode (goal, initial object poses, step count, last obs) in plain attributes.
+        # Meta-World keeps its episode (goal, initial object poses, step count, last obs) in plain
+        # attributes.
         plain = {k: copy.deepcopy(v) for k, v in vars(self.sawyer).items()
                  if isinstance(v, (np.ndarray, numbers.Number)) and not k.startswith("__")}
         return {"attributes": plain, "rng": self.sawyer.np_random.bit_generator.state,
-                "elapsed": self.env.get_wrapper_attr("_elapsed_steps"), "obs": self._obs, "info": self._info}
+                "elapsed": self.env.get_wrapper_attr("_elapsed_steps"), "obs": self._obs,
+                "info": self._info}
 
     def set_extra_state(self, state: dict) -> None:
         for key, value in state["attributes"].items():

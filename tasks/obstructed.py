@@ -4,8 +4,8 @@ their obstacles written here as MJCF, stepped by the same `RobosuiteScene` as ro
 (OSC_POSE, 20 Hz). Every step reports `obstacle_contacts`: the steps of the episode in which the
 robot (or what it holds) touched an obstacle.
 
-- lift: a can inside a tall wooden bin (walls 0.15 m, the can 0.09 m); success is the can lifted clear of the walls with the
-  robot never having touched them.
+- lift: a can inside a tall wooden bin (walls 0.15 m, the can 0.09 m); success is the can
+  lifted clear of the walls with the robot never having touched them.
 - push: a block to a goal 15 cm ahead of it, into a channel between two walls 0.15 m high: the
   gripper fits between them; the arm's upper links must be kept clear of them.
 - assembly: a table leg already held (fixed in the gripper), into the one empty hole of a table
@@ -28,7 +28,7 @@ from robosuite.utils.observables import Observable, sensor
 from robosuite.utils.placement_samplers import UniformRandomSampler
 # isort: on
 
-from tasks.manipulation import OBS_MODES, check_task, make_env  # noqa: F401
+from tasks.manipulation import OBS_MODES, check_task, info, make_env  # noqa: F401  (shared)
 from tasks.psl import plans
 
 TABLE_TOP = 0.8   # m: robosuite's table_offset height
@@ -81,10 +81,12 @@ class ObstructedEnv(ManipulationEnv):
     def _load_model(self):
         super()._load_model()
         robot = self.robots[0]
-        robot.robot_model.set_base_xpos(robot.robot_model.base_xpos_offset["table"](self.table_full_size[0]))
+        base = robot.robot_model.base_xpos_offset["table"](self.table_full_size[0])
+        robot.robot_model.set_base_xpos(base)
         arena = TableArena(table_full_size=self.table_full_size, table_offset=self.table_offset)
         arena.set_origin([0, 0, 0])
-        obstacles = ET.fromstring(f'<body name="obstacles" pos="0 0 {TABLE_TOP}">{"".join(self.obstacle_mjcf())}</body>')
+        obstacles = ET.fromstring(f'<body name="obstacles" pos="0 0 {TABLE_TOP}">'
+                                  f'{"".join(self.obstacle_mjcf())}</body>')
         arena.worldbody.append(obstacles)
         self.object = self._make_object()
         self._attach_to_hand(robot)
@@ -93,8 +95,10 @@ class ObstructedEnv(ManipulationEnv):
             self.placement_initializer = UniformRandomSampler(
                 name="ObjectSampler", mujoco_objects=objects, x_range=self.object_x_range,
                 y_range=self.object_y_range, rotation=None, ensure_object_boundary_in_range=False,
-                ensure_valid_placement=False, reference_pos=self.table_offset, z_offset=0.002, rng=self.rng)
-        self.model = ManipulationTask(mujoco_arena=arena, mujoco_robots=[robot.robot_model], mujoco_objects=objects)
+                ensure_valid_placement=False, reference_pos=self.table_offset, z_offset=0.002,
+                rng=self.rng)
+        self.model = ManipulationTask(mujoco_arena=arena, mujoco_robots=[robot.robot_model],
+                                      mujoco_objects=objects)
 
     def _attach_to_hand(self, robot) -> None:
         """A body to fix in the gripper (assembly's table leg); none by default."""
@@ -102,10 +106,12 @@ class ObstructedEnv(ManipulationEnv):
     def _setup_references(self):
         super()._setup_references()
         model = self.sim.model
-        self.object_body_id = model.body_name2id(self.object.root_body) if self.object is not None else None
-        self.obstacle_geoms = {i for i in range(model.ngeom) if (model.geom_id2name(i) or "").startswith("obstacle_")}
+        self.object_body_id = (model.body_name2id(self.object.root_body)
+                               if self.object is not None else None)
+        names = [model.geom_id2name(i) or "" for i in range(model.ngeom)]
+        self.obstacle_geoms = {i for i, name in enumerate(names) if name.startswith("obstacle_")}
         robot_prefixes = ("robot0_", "gripper0_", "leg")
-        self.robot_geoms = {i for i in range(model.ngeom) if (model.geom_id2name(i) or "").startswith(robot_prefixes)
+        self.robot_geoms = {i for i, name in enumerate(names) if name.startswith(robot_prefixes)
                             or model.body_id2name(model.geom_bodyid[i]).startswith(robot_prefixes)}
 
     def _setup_observables(self):
@@ -117,10 +123,11 @@ class ObstructedEnv(ManipulationEnv):
 
         @sensor(modality="object")
         def gripper_to_object(obs_cache):
-            return self._object_pose()[:3] - self.sim.data.site_xpos[self.robots[0].eef_site_id["right"]]
+            return self._object_pose()[:3] - self._eef_position()
 
         for fn in (object_pose, gripper_to_object):
-            observables[fn.__name__] = Observable(name=fn.__name__, sensor=fn, sampling_rate=self.control_freq)
+            observables[fn.__name__] = Observable(name=fn.__name__, sensor=fn,
+                                                  sampling_rate=self.control_freq)
         return observables
 
     def _object_pose(self) -> np.ndarray:
@@ -135,17 +142,20 @@ class ObstructedEnv(ManipulationEnv):
                 self.sim.data.set_joint_qpos(obj.joints[0], np.concatenate([position, quat]))
 
     def _post_action(self, action):
-        reward, done, info = super()._post_action(action)
+        reward, done, step_info = super()._post_action(action)
         self.contact_steps += int(self.touching_obstacle())
-        return reward, done, info
+        return reward, done, step_info
 
     def touching_obstacle(self) -> bool:
         contacts = self.sim.data.contact[: self.sim.data.ncon]
-        return any({c.geom1, c.geom2} & self.obstacle_geoms and {c.geom1, c.geom2} & self.robot_geoms
-                   for c in contacts)
+        return any({c.geom1, c.geom2} & self.obstacle_geoms
+                   and {c.geom1, c.geom2} & self.robot_geoms for c in contacts)
+
+    def _eef_position(self) -> np.ndarray:
+        return self.sim.data.site_xpos[self.robots[0].eef_site_id["right"]]
 
     def _gripper_distance(self, point) -> float:
-        return float(np.linalg.norm(self.sim.data.site_xpos[self.robots[0].eef_site_id["right"]] - point))
+        return float(np.linalg.norm(self._eef_position() - point))
 
 
 class ObstructedLift(ObstructedEnv):
@@ -155,13 +165,15 @@ class ObstructedLift(ObstructedEnv):
     wall_height = 0.15
 
     def _make_object(self):
-        return CylinderObject(name="can", size=[0.02, 0.045], rgba=[0.8, 0.1, 0.1, 1], friction=[1.0, 0.005, 0.0001],
-                              density=300)
+        return CylinderObject(name="can", size=[0.02, 0.045], rgba=[0.8, 0.1, 0.1, 1],
+                              friction=[1.0, 0.005, 0.0001], density=300)
 
     def obstacle_mjcf(self):
         half, h, t = 0.15, self.wall_height / 2, 0.01
-        return [_box("wall_front", (half, 0, h), (t, half + t, h)), _box("wall_back", (-half, 0, h), (t, half + t, h)),
-                _box("wall_left", (0, half, h), (half, t, h)), _box("wall_right", (0, -half, h), (half, t, h))]
+        return [_box("wall_front", (half, 0, h), (t, half + t, h)),
+                _box("wall_back", (-half, 0, h), (t, half + t, h)),
+                _box("wall_left", (0, half, h), (half, t, h)),
+                _box("wall_right", (0, -half, h), (half, t, h))]
 
     def _lifted_clear(self) -> bool:
         can_bottom = self.sim.data.body_xpos[self.object_body_id][2] - 0.045
@@ -189,12 +201,14 @@ class ObstructedPush(ObstructedEnv):
     object_x_range = (-0.08, -0.06)
 
     def _make_object(self):
-        return BoxObject(name="block", size=[0.02, 0.02, 0.02], rgba=[0.1, 0.6, 0.1, 1], density=200)
+        return BoxObject(name="block", size=[0.02, 0.02, 0.02], rgba=[0.1, 0.6, 0.1, 1],
+                         density=200)
 
     def obstacle_mjcf(self):
         return [_box("wall_left", (0.1, 0.12, 0.075), (0.12, 0.02, 0.075)),
                 _box("wall_right", (0.1, -0.12, 0.075), (0.12, 0.02, 0.075)),
-                '<site name="push_goal" pos="0.08 0 0.001" size="0.03 0.001" type="cylinder" rgba="0 0.8 0 0.4"/>']
+                ('<site name="push_goal" pos="0.08 0 0.001" size="0.03 0.001" type="cylinder" '
+                 'rgba="0 0.8 0 0.4"/>')]
 
     def goal(self) -> np.ndarray:
         site = self.sim.model.site_name2id("push_goal")
@@ -211,7 +225,9 @@ class ObstructedPush(ObstructedEnv):
         # Reach a point behind the block (on the side away from the goal), then push it.
         block = self._object_pose()[:3]
         behind = block - np.array([0.04, 0.0, 0.0])
-        return float(0.5 * (1 - np.tanh(10.0 * self._gripper_distance(behind))) + (1 - np.tanh(10.0 * self._block_to_goal())))
+        reach = 1 - np.tanh(10.0 * self._gripper_distance(behind))
+        push = 1 - np.tanh(10.0 * self._block_to_goal())
+        return float(0.5 * reach + push)
 
     def _check_success(self):
         return self._block_to_goal() < 0.03
@@ -230,10 +246,13 @@ class ObstructedAssembly(ObstructedEnv):
 
     def _attach_to_hand(self, robot) -> None:
         eef = find_elements(root=robot.robot_model.worldbody, tags="body",
-                            attribs={"name": robot.gripper["right"].naming_prefix + "eef"}, return_first=True)
-        leg = ET.fromstring('<body name="leg" pos="0 0 0.06"><geom name="leg_geom" type="cylinder" size="0.015 0.06" '
+                            attribs={"name": robot.gripper["right"].naming_prefix + "eef"},
+                            return_first=True)
+        leg = ET.fromstring('<body name="leg" pos="0 0 0.06">'
+                            '<geom name="leg_geom" type="cylinder" size="0.015 0.06" '
                             f'rgba="0.9 0.75 0.5 1" group="1" density="100" {LEG_COLLISION}/>'
-                            '<site name="leg_tip" pos="0 0 0.06" size="0.005" rgba="1 0 0 1"/></body>')
+                            '<site name="leg_tip" pos="0 0 0.06" size="0.005" rgba="1 0 0 1"/>'
+                            '</body>')
         eef.append(leg)
 
     def obstacle_mjcf(self):
@@ -262,7 +281,9 @@ class ObstructedAssembly(ObstructedEnv):
         if not self.reward_shaping:
             return 0.0
         offset = self._tip_to_hole()
-        return float((1 - np.tanh(10.0 * np.linalg.norm(offset[:2]))) + 0.5 * (1 - np.tanh(10.0 * abs(offset[2]))))
+        across = 1 - np.tanh(10.0 * np.linalg.norm(offset[:2]))
+        down = 1 - np.tanh(10.0 * abs(offset[2]))
+        return float(across + 0.5 * down)
 
     def _check_success(self):
         offset = self._tip_to_hole()
@@ -285,7 +306,8 @@ class ObstructedScene(RobosuiteScene):
         if isinstance(self.env, ObstructedPush):
             poses["push_goal"] = np.concatenate([self.env.goal(), [1.0, 0.0, 0.0, 0.0]])
         if isinstance(self.env, ObstructedAssembly):
-            poses["empty_hole"] = np.array([*self.env.hole, TABLE_TOP + self.env.plate_top, 1.0, 0.0, 0.0, 0.0])
+            poses["empty_hole"] = np.array([*self.env.hole, TABLE_TOP + self.env.plate_top,
+                                            1.0, 0.0, 0.0, 0.0])
         return poses
 
     def extra_state(self) -> dict:
@@ -305,4 +327,5 @@ def make_args(name: str) -> tuple:
 
 
 def make(cfg, seed: int, evaluation: bool = False):
-    return make_env(lambda cfg: ObstructedScene(cfg, *make_args(cfg["name"])), cfg, seed, evaluation)
+    return make_env(lambda cfg: ObstructedScene(cfg, *make_args(cfg["name"])), cfg, seed,
+                    evaluation)

@@ -57,8 +57,10 @@ class Cameras:
         if profile != "fast":   # the offscreen buffer must hold the image
             model.vis.global_.offwidth = max(model.vis.global_.offwidth, size)
             model.vis.global_.offheight = max(model.vis.global_.offheight, size)
-        self.model, self.data, self.names, self.size, self.profile = model, data, list(names), size, profile
-        self.ids = {name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name) for name in names}
+        self.model, self.data, self.names = model, data, list(names)
+        self.size, self.profile = size, profile
+        self.ids = {name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name)
+                    for name in names}
         self._rgb = mujoco.Renderer(model, size, size)
         self._depth = self._segmentation = None
         if depth:
@@ -83,7 +85,8 @@ class Cameras:
             root = mount
             while model.body_parentid[root] != 0:
                 root = model.body_parentid[root]
-            behind = [g for g in range(model.ngeom) if model.geom_contype[g] == 0 == model.geom_conaffinity[g]
+            behind = [g for g in range(model.ngeom)
+                      if model.geom_contype[g] == 0 == model.geom_conaffinity[g]
                       and descends(model, model.geom_bodyid[g], root)
                       and not descends(model, model.geom_bodyid[g], mount)]
             model.geom_group[behind] = self.HIDDEN_GROUP
@@ -119,7 +122,8 @@ class Cameras:
         renderer = self._depth
         renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
         scene, context = renderer.scene, renderer._mjr_context
-        scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True
+        scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = True
+        scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True
         renderer._gl_context.make_current()
         rect = mujoco.MjrRect(0, 0, self.size, self.size)
         colours = np.empty((self.size, self.size, 3), np.uint8)
@@ -128,7 +132,8 @@ class Cameras:
         mujoco.mjr_readPixels(colours, depth, rect, context)
         # Window depth (reversed z) to metres, as mujoco.Renderer does it.
         extent = self.model.stat.extent
-        near, far = np.float32(self.model.vis.map.znear * extent), np.float32(self.model.vis.map.zfar * extent)
+        near = np.float32(self.model.vis.map.znear * extent)
+        far = np.float32(self.model.vis.map.zfar * extent)
         c = np.float32(-0.5) * (-(far + near) / (far - near)) - np.float32(0.5)
         d = np.float32(-0.5) * (-(np.float32(2) * far * near) / (far - near))
         metres = (d / (depth.astype(np.float64) + c)).astype(np.float32)
@@ -149,7 +154,8 @@ class Cameras:
     def intrinsics(self, name) -> np.ndarray:
         """3x3 pinhole matrix K of the square image (MuJoCo's fovy is vertical)."""
         focal = 0.5 * self.size / np.tan(np.deg2rad(self.model.cam_fovy[self.ids[name]]) / 2)
-        return np.array([[focal, 0, self.size / 2], [0, focal, self.size / 2], [0, 0, 1]], np.float32)
+        centre = self.size / 2
+        return np.array([[focal, 0, centre], [0, focal, centre], [0, 0, 1]], np.float32)
 
     def pose(self, name) -> np.ndarray:
         """4x4 world-from-camera transform, OpenCV axes (x right, y down, z forward): a pixel

@@ -25,12 +25,13 @@ logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
 from robosuite.controllers import load_composite_controller_config
 from robosuite.environments.manipulation.pick_place import PickPlace
 
-from tasks.manipulation import (  # noqa: F401
+from tasks.manipulation import (  # noqa: F401  (OBS_MODES, info: this family's, shared)
     OBS_MODES,
     Scene,
     check_task,
     clip_unit,
     free_body_poses,
+    info,
     make_env,
     pose,
 )
@@ -50,7 +51,8 @@ class PickPlaceSubset(PickPlace):
 
     def _reset_internal(self):
         super()._reset_internal()
-        self.clear_objects([obj.name for obj in self.objects if obj.name.lower() not in self.chosen])
+        self.clear_objects([obj.name for obj in self.objects
+                            if obj.name.lower() not in self.chosen])
         for index, sensors in self.object_id_to_sensors.items():
             for name in sensors:
                 self._observables[name].set_enabled(bool(self._chosen_mask()[index]))
@@ -98,14 +100,17 @@ class RobosuiteScene(Scene):
     suite's tasks (tasks/obstructed.py), which are robosuite environments written here."""
 
     def __init__(self, cfg: dict, env: str, plan, kwargs: dict):
-        controller = load_composite_controller_config(controller=cfg["controller"], robot=cfg["robot"])
+        controller = load_composite_controller_config(controller=cfg["controller"],
+                                                      robot=cfg["robot"])
         self.env = robosuite.make(
-            env, robots=cfg["robot"], controller_configs=controller, reward_shaping=cfg["reward_shaping"],
-            control_freq=cfg["control_freq"], horizon=cfg["horizon"], ignore_done=True,
+            env, robots=cfg["robot"], controller_configs=controller,
+            reward_shaping=cfg["reward_shaping"], control_freq=cfg["control_freq"],
+            horizon=cfg["horizon"], ignore_done=True,
             # A hard reset rebuilds the model, which the renderer holds; the soft one re-samples
             # the same placements without that.
-            hard_reset=False, has_renderer=False, has_offscreen_renderer=False, use_camera_obs=False,
-            use_object_obs=True, seed=0, **kwargs)   # seeded: the first reset (in make) sets references too
+            hard_reset=False, has_renderer=False, has_offscreen_renderer=False,
+            use_camera_obs=False, use_object_obs=True,
+            seed=0, **kwargs)   # seeded: the first reset (in make) sets references too
         self.model, self.data = self.env.sim.model._model, self.env.sim.data._data
         low, high = self.env.action_spec
         self.action_low, self.action_high = low.astype(np.float64), high.astype(np.float64)
@@ -117,13 +122,16 @@ class RobosuiteScene(Scene):
         self._obs = None
         self._objects = {obj.name.lower(): obj for obj in self.env.model.mujoco_objects}
         robot = self.env.robots[0]
-        self.arm_joints, self.ee_site = tuple(robot.robot_joints), robot.gripper["right"].important_sites["grip_site"]
+        self.arm_joints = tuple(robot.robot_joints)
+        self.ee_site = robot.gripper["right"].important_sites["grip_site"]
         controller = robot.part_controllers["right"]
         # OSC_POSE reads deltas in the robot base's frame, scaled by output_max at |action| = 1.
-        self._osc_scale, self._base_rotation = np.asarray(controller.output_max, dtype=float), controller.origin_ori
+        self._osc_scale = np.asarray(controller.output_max, dtype=float)
+        self._base_rotation = controller.origin_ori
 
     def reset(self, seed: int) -> None:
-        # robosuite draws placements and joint noise from env.rng, which its samplers hold: reseed in place.
+        # robosuite draws placements and joint noise from env.rng, which its samplers hold:
+        # reseed it in place.
         self.env.rng.bit_generator.state = np.random.default_rng(seed).bit_generator.state
         self._obs = self.env.reset()
 
@@ -151,13 +159,15 @@ class RobosuiteScene(Scene):
         flags = []
         for operator, target in self.plan:
             if operator == "grasp":
-                flags.append(bool(self.env._check_grasp(self.env.robots[0].gripper, self._objects[target].contact_geoms)))
+                geoms = self._objects[target].contact_geoms
+                flags.append(bool(self.env._check_grasp(self.env.robots[0].gripper, geoms)))
             else:
                 flags.append(bool(self._placed()[self._index(target)]))
         return flags
 
     def _placed(self) -> np.ndarray:
-        return self.env.objects_in_bins if hasattr(self.env, "objects_in_bins") else self.env.objects_on_pegs
+        env = self.env
+        return env.objects_in_bins if hasattr(env, "objects_in_bins") else env.objects_on_pegs
 
     def _index(self, target: str) -> int:
         objects = self.env.objects if hasattr(self.env, "objects_in_bins") else self.env.nuts
@@ -191,31 +201,40 @@ class RobosuiteScene(Scene):
         self._obs = self.env._get_observations(force_update=True)
 
     def extra_state(self) -> dict:
-        # Reset moves target markers by editing the model (body_pos), so the model's poses are state too.
-        grippers = [gripper.current_action.copy() for robot in self.env.robots for gripper in robot.gripper.values()]
-        # Controllers keep their reset-time references (OSC's nullspace target is the initial joints).
-        controllers = [{k: copy.deepcopy(v) for k, v in vars(controller).items() if isinstance(v, (np.ndarray, bool))}
-                       for robot in self.env.robots for controller in robot.part_controllers.values()]
-        return {"rng": self.env.rng.bit_generator.state, "timestep": self.env.timestep, "cur_time": self.env.cur_time,
-                "body_pos": self.model.body_pos.copy(), "body_quat": self.model.body_quat.copy(),
-                "grippers": grippers, "controllers": controllers}   # a gripper's command ramps over steps
+        # A gripper's command ramps over steps.
+        grippers = [gripper.current_action.copy() for gripper in self._grippers()]
+        # Controllers keep their reset-time references (OSC's nullspace target is the initial
+        # joints).
+        controllers = [{k: copy.deepcopy(v) for k, v in vars(controller).items()
+                        if isinstance(v, (np.ndarray, bool))} for controller in self._controllers()]
+        # Reset moves target markers by editing the model (body_pos): the model's poses are state.
+        return {"rng": self.env.rng.bit_generator.state, "timestep": self.env.timestep,
+                "cur_time": self.env.cur_time, "body_pos": self.model.body_pos.copy(),
+                "body_quat": self.model.body_quat.copy(), "grippers": grippers,
+                "controllers": controllers}
 
     def set_extra_state(self, state: dict) -> None:
         self.env.rng.bit_generator.state = state["rng"]
         self.env.timestep, self.env.cur_time = state["timestep"], state["cur_time"]
         self.model.body_pos[:], self.model.body_quat[:] = state["body_pos"], state["body_quat"]
-        grippers = [gripper for robot in self.env.robots for gripper in robot.gripper.values()]
-        for gripper, command in zip(grippers, state["grippers"]):
+        for gripper, command in zip(self._grippers(), state["grippers"]):
             gripper.current_action = command
-        controllers = [controller for robot in self.env.robots for controller in robot.part_controllers.values()]
-        for controller, fields in zip(controllers, state["controllers"]):
+        for controller, fields in zip(self._controllers(), state["controllers"]):
             vars(controller).update(fields)
         self.env.sim.forward()
         self._obs = self.env._get_observations(force_update=True)
 
+    def _grippers(self) -> list:
+        return [gripper for robot in self.env.robots for gripper in robot.gripper.values()]
+
+    def _controllers(self) -> list:
+        return [controller for robot in self.env.robots
+                for controller in robot.part_controllers.values()]
+
 
 # The cameras of robosuite's single-arm scenes (the robot's two, then the arena's).
-CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview", "sideview")
+CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview",
+           "sideview")
 
 
 def check(cfg) -> None:

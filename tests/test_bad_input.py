@@ -6,7 +6,9 @@ from tests.conftest import run_cli
 
 CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
-    "algo=nope": "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_linear, qlearning, random, sac, saycan",
+    "algo=nope":
+        "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_linear, "
+        "qlearning, random, sac, saycan",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
@@ -21,64 +23,78 @@ CASES = {
         "task.depth=false",
     "task=dmc/base task.name=cartpole_spin": "unknown DMC task 'cartpole_spin'; valid: "
         + ", ".join(sorted(__import__("tasks.dmc").dmc.TASKS)),
-    "algo=dqn num_envs=2": "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_linear, random, sac",
-    "task=kelo/navigation task.base_control=wheels": "task.base_control='wheels' is not one of passive, "
-        "active4, active8",
-    "task=kelo/manipulation task.base_control=active8": "kelo/manipulation drives the base by twist only: "
-        "task.base_control must be passive (active wheel control is a navigation setting, Table IV)",
-    "task=kelo/whole_body algo=hrl_pretrained": "algo.nav_run must be the folder of a ppo run on "
+    "algo=dqn num_envs=2":
+        "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_linear, random, sac",
+    "task=kelo/navigation task.base_control=wheels":
+        "task.base_control='wheels' is not one of passive, active4, active8",
+    "task=kelo/manipulation task.base_control=active8":
+        "kelo/manipulation drives the base by twist only: task.base_control must be passive "
+        "(active wheel control is a navigation setting, Table IV)",
+    "task=kelo/whole_body algo=hrl_pretrained": "algo.nav_run must be the folder of a run on "
         "kelo/navigation (with config.yaml and a checkpoint); None is not",
-    "task=kelo/navigation algo=hrl_joint": "algo=hrl_joint cannot run task=kelo/navigation: it needs a "
-        "task with per-level observations and rewards (obs_high, obs_nav, obs_man, reward_nav, "
-        "reward_man: kelo/whole_body); valid algos for this task: ppo, ppo_linear, random, sac",
+    "task=kelo/navigation algo=hrl_joint":
+        "algo=hrl_joint cannot run task=kelo/navigation: it needs a task with levels: "
+        "per-level observations, rewards and actions (obs_high, obs_nav, obs_man, reward_nav, "
+        "reward_man, action_nav, action_man, level missing); valid algos for this task: "
+        "ppo, ppo_linear, random, sac",
     "task=robosuite/base task.name=lift_cube": "unknown robosuite task 'lift_cube'; valid: "
         + ", ".join(__import__("tasks.robosuite").robosuite.TASKS),
     "task=metaworld/base task.name=assembley": "unknown Meta-World task 'assembley'; valid: "
         + ", ".join(__import__("tasks.metaworld").metaworld.TASKS),
     "task=kitchen/base task.name=ms6": "unknown kitchen task 'ms6'; valid: "
         + ", ".join(__import__("tasks.kitchen").kitchen.TASKS),
-    "task=obstructed/base task.name=reach": "unknown obstructed task 'reach'; valid: lift, push, assembly",
+    "task=obstructed/base task.name=reach":
+        "unknown obstructed task 'reach'; valid: lift, push, assembly",
     "task=robosuite/lift task.obs=depth":
-        "task robosuite/lift has no obs mode 'depth'; valid: state, wrist, fixed, wrist+fixed, local_state",
-    "task=kitchen/microwave task.obs=fixed task.fixed_cameras=[agentview]": "task kitchen/microwave has no "
-        "camera 'agentview'; valid: wrist, overview, overview_right, left_cap, right_cap",
-    "task=metaworld/hammer task.obs=wrist task.wrist_camera=eye": "task metaworld/hammer has no camera "
-        "'eye'; valid: gripperPOV, corner, corner2, corner3, corner4, topview, behindGripper",
+        "task robosuite/lift has no obs mode 'depth'; valid: state, wrist, fixed, wrist+fixed, "
+        "local_state",
+    "task=kitchen/microwave task.obs=fixed task.fixed_cameras=[agentview]":
+        "task kitchen/microwave has no camera 'agentview'; valid: wrist, overview, "
+        "overview_right, left_cap, right_cap",
+    "task=metaworld/hammer task.obs=wrist task.wrist_camera=eye":
+        "task metaworld/hammer has no camera 'eye'; valid: gripperPOV, corner, corner2, corner3, "
+        "corner4, topview, behindGripper",
     "task=robosuite/door task.obs=fixed task.depth=true task.fixed_cameras=[robot0_eye_in_hand]":
         "task robosuite/door: 'robot0_eye_in_hand' is the wrist camera, which moves and gives no "
-        "depth/segmentation; valid fixed cameras: robot0_robotview, frontview, birdview, agentview, sideview",
-    "task=obstructed/lift task.segmentation=true": "task obstructed/lift: depth and segmentation come "
-        "with pixels; valid with them: task.obs=wrist|fixed|wrist+fixed",
+        "depth/segmentation; valid fixed cameras: robot0_robotview, frontview, birdview, "
+        "agentview, sideview",
+    "task=obstructed/lift task.segmentation=true":
+        "task obstructed/lift: depth and segmentation come with pixels; valid with them: "
+        "task.obs=wrist|fixed|wrist+fixed",
     # Plan-Seq-Learn (task.method=psl) and its baseline
     "task=robosuite/lift task.method=psl plan.source=oracle":
         "unknown plan.source 'oracle'; valid: cached, llm",
-    "task=robosuite/lift task.method=psl psl.stage_horizon=0": "psl.stage_horizon must be an integer >= 1, got 0",
-    "task=robosuite/lift task.method=psl seq.mode=fly": "unknown seq.mode 'fly'; valid: teleport, plan",
+    "task=robosuite/lift task.method=psl psl.stage_horizon=0":
+        "psl.stage_horizon must be an integer >= 1, got 0",
+    "task=robosuite/lift task.method=psl seq.mode=fly":
+        "unknown seq.mode 'fly'; valid: teleport, plan",
     "task=robosuite/lift task.method=e2e2": "unknown task.method 'e2e2'; valid: e2e, psl",
-    "task=robosuite/lift task.obs=local_state": ("task robosuite/lift: task.obs=local_state is PSL's local "
-                                                  "observation; valid with task.method=e2e: state, wrist, "
-                                                  "fixed, wrist+fixed"),
-    "task=robosuite/lift algo=saycan": ("algo=saycan cannot run task=robosuite/lift: it scripts skills over "
-                                        "PSL's estimates; run it with task.method=psl (and plan.prompt=skills); "
-                                        "valid algos for this task: ppo, ppo_linear, random, sac"),
+    "task=robosuite/lift task.obs=local_state":
+        ("task robosuite/lift: task.obs=local_state is PSL's local observation; valid with "
+         "task.method=e2e: state, wrist, fixed, wrist+fixed"),
+    "task=robosuite/lift algo=saycan":
+        ("algo=saycan cannot run task=robosuite/lift: it scripts skills over PSL's estimates; "
+         "run it with task.method=psl (and plan.prompt=skills); valid algos for this task: "
+         "ppo, ppo_linear, random, sac"),
     "task=gym/base task.env_id=HalfCheetah-v9": "unknown gymnasium env 'HalfCheetah-v9'; valid "
         "MuJoCo ids: " + ", ".join(__import__("tasks.gym").gym.mujoco_env_ids()),
 }
 
 
 @pytest.mark.parametrize("algo,reason", [
-    ("qlearning", "a Q-table needs a discrete state (`state_index`), which the task does not provide"),
+    ("qlearning",
+     "a Q-table needs a discrete state (`state_index`), which the task does not provide"),
     ("dqn", "it needs one discrete action; this task's actions are continuous, shape (4,)"),
-    ("drqv2", "it learns from pixels (`pixels`, frames stacked on channels); use task.obs=fixed "
-              "or another pixel mode")])
+    ("drqv2", ("it learns from pixels (`pixels`, frames stacked on channels); use task.obs=fixed "
+               "or another pixel mode"))])
 def test_algorithm_that_cannot_act_in_the_task(tmp_path, algo, reason):
     run_dir = tmp_path / "run"
     result = run_cli("bench.train", "task=ur10/reach_continuous", f"algo={algo}",
                      f"hydra.run.dir={run_dir}")
     assert result.returncode == 2
     assert result.stderr.strip().splitlines() == [
-        f"error: algo={algo} cannot run task=ur10/reach_continuous: {reason}; "
-        "valid algos for this task: ppo, ppo_linear, random, sac"]
+        (f"error: algo={algo} cannot run task=ur10/reach_continuous: {reason}; "
+         "valid algos for this task: ppo, ppo_linear, random, sac")]
     assert not run_dir.exists()
 
 
@@ -94,7 +110,8 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, override):
 
 
 def test_bad_value_in_a_sweep_starts_no_run(tmp_path):
-    result = run_cli("bench.train", "-m", "seed=0,x", "budget=smoke", f"hydra.sweep.dir={tmp_path / 's'}")
+    result = run_cli("bench.train", "-m", "seed=0,x", "budget=smoke",
+                     f"hydra.sweep.dir={tmp_path / 's'}")
     assert result.returncode == 2
     assert result.stderr.strip() == "error: seed must be an integer >= 0, got 'x'"
     assert not (tmp_path / "s").exists()

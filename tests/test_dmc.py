@@ -50,10 +50,48 @@ def test_seeded_resets_are_reproducible():
 
 
 def test_unknown_task_names_the_valid_ones():
-    with pytest.raises(TaskConfigError, match="unknown DMC task 'cartpole_nope'; valid: .*cartpole_swingup"):
+    with pytest.raises(TaskConfigError,
+                       match="unknown DMC task 'cartpole_nope'; valid: .*cartpole_swingup"):
         tasks.check(compose_cfg("task=dmc/base", "task.name=cartpole_nope").task)
 
 
 def test_any_suite_task_by_name():
     env = tasks.make(compose_cfg("task=dmc/base", "task.name=hopper_hop").task, seed=0)
     assert np.prod(env.reset()["observation"].shape) == 15
+
+
+def resume_replays(task_cfg, steps_before: int, steps_after: int) -> bool:
+    """Step an env `steps_before` random steps, save it, step on; a fresh env (another seed) given
+    the saved state must take exactly the same `steps_after` steps, resets included."""
+    env = tasks.make(task_cfg, seed=3)
+    torch.manual_seed(0)
+    td = env.reset()
+    for _ in range(steps_before):
+        td["action"] = env.action_spec.rand()
+        _, td = env.step_and_maybe_reset(td)
+    state, carry = env.get_state(), td.clone()
+    actions = [env.action_spec.rand() for _ in range(steps_after)]
+
+    def replay(env, td):
+        transitions = []
+        for action in actions:
+            td["action"] = action
+            transition, td = env.step_and_maybe_reset(td)
+            transitions.append(transition)
+        return torch.stack(transitions)
+    saved = replay(env, td)
+    resumed = tasks.make(task_cfg, seed=99)
+    resumed.set_state(state)
+    again = replay(resumed, carry)
+    assert saved["next", "done"].any(), "the replayed steps should cross an episode's end"
+    return all(torch.equal(saved[key], again[key]) for key in saved.keys(True, True))
+
+
+@pytest.mark.parametrize("obs", ["state", "fixed"])
+def test_resume_mid_episode_replays_the_same_steps(obs):
+    # 500 agent steps an episode: the replay crosses the end and the next reset
+    assert resume_replays(dmc(f"task.obs={obs}"), steps_before=490, steps_after=20)
+
+
+def test_has_no_success_notion():
+    assert not tasks.info(dmc()).has_success

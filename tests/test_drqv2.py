@@ -54,7 +54,7 @@ def _frame(position):  # each frame carries its slot position, so a sample says 
 
 def test_nstep_return_and_frame_stack_match_a_hand_computed_episode(tmp_path):
     replay, gamma = _replay(tmp_path), 0.9
-    rewards = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]          # slot p's reward (p=0 is the reset frame)
+    rewards = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]          # slot p's reward (p=0: the reset frame)
     replay.add_first(_frame(0))
     for p in range(1, 7):
         replay.add(_frame(p), np.array([p / 10], np.float32), rewards[p],
@@ -73,7 +73,8 @@ def test_nstep_return_and_frame_stack_match_a_hand_computed_episode(tmp_path):
         assert t not in (6, 11), "no sample starts at an episode's last stored step"
         episode_start = 0 if t < 7 else 7
         # the stack repeats the episode's first frame before it, as a reset does
-        assert [int(v) for v in o[:, 0, 0]] == [max(t - 2, episode_start), max(t - 1, episode_start), t]
+        assert [int(v) for v in o[:, 0, 0]] == [max(t - 2, episode_start),
+                                                max(t - 1, episode_start), t]
         assert float(a) == pytest.approx((t + 1) / 10)
         if t < 7:
             steps = [p for p in range(t + 1, min(t + 3, 6) + 1)]       # cut at the termination

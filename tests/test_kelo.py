@@ -8,13 +8,14 @@ from torchrl.envs.utils import check_env_specs
 
 import algos
 import tasks
-from algos.hierarchical import arm_command
-from tasks.kelo_fr3 import BASE_CONTROLS, MOVED_JOINTS, arm_action, build_mjcf, to_base_frame
+from tasks.kelo_fr3 import MANIPULATION, NAVIGATION, arm_action
+from tasks.kelo_model import BASE_CONTROLS, MOVED_JOINTS, build_mjcf, to_base_frame
 from tests.conftest import compose_cfg, run_cli
 
 
 def make(task, *overrides, evaluation=False, seed=0):
-    return tasks.make(compose_cfg(f"task=kelo/{task}", *overrides).task, seed=seed, evaluation=evaluation)
+    return tasks.make(compose_cfg(f"task=kelo/{task}", *overrides).task, seed=seed,
+                      evaluation=evaluation)
 
 
 @pytest.mark.parametrize("base_control", BASE_CONTROLS)
@@ -22,7 +23,8 @@ def make(task, *overrides, evaluation=False, seed=0):
 def test_the_model_compiles_in_every_control_mode(base_control, arm_control):
     geometry = compose_cfg("task=kelo/base").task.geometry
     for with_table in (False, True):
-        model = mujoco.MjModel.from_xml_string(build_mjcf(geometry, base_control, arm_control, with_table))
+        model = mujoco.MjModel.from_xml_string(build_mjcf(geometry, base_control, arm_control,
+                                                          with_table))
         assert model.nu == {"passive": 3, "active4": 4, "active8": 8}[base_control] + 7
         assert model.opt.timestep == pytest.approx(0.001)
 
@@ -35,15 +37,17 @@ def test_specs_and_seeded_resets(task):
         torch.manual_seed(0)               # random actions come from torch's generator
         rollouts.append(make(task, seed=3).rollout(20))
     assert torch.equal(rollouts[0]["next", "observation"], rollouts[1]["next", "observation"])
-    assert not torch.equal(make(task, seed=3).reset()["observation"], make(task, seed=4).reset()["observation"])
+    assert not torch.equal(make(task, seed=3).reset()["observation"],
+                           make(task, seed=4).reset()["observation"])
 
 
-@pytest.mark.parametrize("twist", [(1.0, 0.0, 0.0), (0.0, -0.6, 0.0), (0.5, 0.5, 0.0), (0.0, 0.0, 0.8)])
+@pytest.mark.parametrize("twist", [(1.0, 0.0, 0.0), (0.0, -0.6, 0.0), (0.5, 0.5, 0.0),
+                                   (0.0, 0.0, 0.8)])
 def test_passive_mode_moves_the_base_at_the_commanded_twist(twist):
     env = make("navigation")
     env.reset()
     robot = env.robot
-    robot.reset(np.zeros(2), 0.7)          # not aligned with the world axes: the twist is the chassis's
+    robot.reset(np.zeros(2), 0.7)          # not aligned with world axes: the twist is the chassis's
     for _ in range(30):                    # 0.3 s to settle the casters and the servo
         robot.command_base(np.array(twist))
         robot.step()
@@ -104,7 +108,7 @@ def test_navigation_reward_is_eq_7():
                                          ([-7.5, 0.0], 10.4, -20.0, True)):  # beyond d_LA = 10 m
         _place_base(env, xy)
         env.ep.previous_distance = previous
-        reward, success, _, terminated = env._score()
+        reward, success, terminated = env.score()
         assert reward == pytest.approx(expected, abs=1e-6)
         assert terminated == done and success == (expected == 20.0)
 
@@ -118,9 +122,9 @@ def test_manipulation_reward_is_eq_9():
                                              (0.005, 0.1, 100.0, True)):      # within 0.01 m
         env.ep.target = ee + np.array([0.0, offset, 0.0])
         env.ep.previous_ee_distance = env.ep.min_distance = previous
-        reward, _, collision, terminated = env._score()
+        reward, _, terminated = env.score()
         assert reward == pytest.approx(expected, abs=1e-6)
-        assert terminated == done and not collision
+        assert terminated == done and not env.ep.collision
 
 
 def test_whole_body_navigation_reward_is_eq_12_and_observations_are_in_the_base_frame():
@@ -130,11 +134,11 @@ def test_whole_body_navigation_reward_is_eq_12_and_observations_are_in_the_base_
     reward_cfg = env.cfg["reward"]
     _place_base(env, target[:2] - [2.0, 0.0])
     env.ep.previous_base_distance = 2.5
-    env.ep.previous_ee_distance = env._ee_distance()
-    env._score()
+    env.ep.previous_ee_distance = env.ee_distance()
+    env.score()
     assert env.ep.reward_nav == pytest.approx(0.5, abs=1e-6)
     _place_base(env, target[:2] - [reward_cfg["wander_distance"] + 0.5, 0.0])
-    *_, terminated = env._score()
+    *_, terminated = env.score()
     assert env.ep.reward_nav == reward_cfg["wander_penalty"] and terminated
     # The chassis against the table edge: eq. (12)'s collision.
     edge = env.cfg["geometry"]["table"]["x"]
@@ -143,13 +147,15 @@ def test_whole_body_navigation_reward_is_eq_12_and_observations_are_in_the_base_
         env.robot.command_base(np.array([0.5, 0.0, 0.0]))
         env.robot.command_arm(np.zeros(3))
         env.robot.step()
-    _, _, collision, terminated = env._score()
-    assert env.ep.reward_nav == reward_cfg["collision_penalty"] and collision and terminated
+    _, _, terminated = env.score()
+    assert env.ep.reward_nav == reward_cfg["collision_penalty"] and env.ep.collision and terminated
     # Eq. (10): target and end effector in the base frame.
     _place_base(env, [-1.0, 0.5], yaw=np.pi / 2)
-    obs = env._observation()
-    np.testing.assert_allclose(obs["obs_man"][-2:], to_base_frame(target[:2], [-1.0, 0.5], np.pi / 2), atol=1e-6)
-    np.testing.assert_allclose(to_base_frame([-1.0, 1.5], [-1.0, 0.5], np.pi / 2), [1.0, 0.0], atol=1e-12)
+    obs = env.observe()
+    np.testing.assert_allclose(obs["obs_man"][-2:],
+                               to_base_frame(target[:2], [-1.0, 0.5], np.pi / 2), atol=1e-6)
+    np.testing.assert_allclose(to_base_frame([-1.0, 1.5], [-1.0, 0.5], np.pi / 2), [1.0, 0.0],
+                               atol=1e-12)
 
 
 def _joint_ik(robot, target):
@@ -189,11 +195,28 @@ def test_a_scripted_arm_reaches_every_target_and_a_random_one_does_not(task):
     assert not random["next", "success"].any()
 
 
-def test_arm_actions_agree_between_task_and_hierarchy():
-    for index in range(27):
-        np.testing.assert_array_equal(arm_action(index), arm_command(torch.tensor(index)).numpy())
+def test_the_27_arm_actions_are_every_still_or_unit_move_of_joints_1_2_4():
     assert {tuple(arm_action(i)) for i in range(27)} == {(a, b, c) for a in (-1, 0, 1)
                                                         for b in (-1, 0, 1) for c in (-1, 0, 1)}
+
+
+def test_whole_body_levels_command_one_half_and_hold_the_other_still():
+    env = make("whole_body")
+    td = env.reset()
+    assert int(td["level"]) == -1          # no level yet: a flat policy's action applies
+    robot = env.robot
+    twist, up = torch.tensor([0.4, -0.2, 0.1]), 9 * 2 + 3 * 1 + 1   # joint 1 turning
+    for level, expected_base, expected_arm in ((NAVIGATION, twist.numpy(), np.zeros(3)),
+                                               (MANIPULATION, np.zeros(3), arm_action(up))):
+        held = robot.arm_target.copy()
+        td["level"], td["action_nav"], td["action_man"] = torch.tensor([level]), twist, \
+            torch.tensor(up)
+        td["action"] = torch.ones(6)       # a flat action, ignored while a level commands
+        td = env.step(td)["next"]
+        assert int(td["level"]) == level   # the inputs carry on to the next step
+        np.testing.assert_allclose(robot.data.ctrl[robot.base_ctrl], expected_base, atol=1e-6)
+        moved = robot.arm_target[list(MOVED_JOINTS)] - held[list(MOVED_JOINTS)]
+        np.testing.assert_allclose(moved, expected_arm * env.cfg["geometry"]["position_step"])
 
 
 def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_share():
@@ -209,12 +232,10 @@ def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_shar
     batch = torch.stack(frames)
     decisions = batch["hrl_decision"].reshape(-1).nonzero().reshape(-1).tolist()
     assert decisions == [0, 20, 40, 50]    # every 20 steps, and afresh when the episode restarts
-    option = batch["hrl_option"].reshape(-1)
+    option = batch["level"].reshape(-1)   # the level each step commanded
     for start, end in ((0, 20), (20, 40), (40, 50), (50, 65)):
         assert (option[start:end] == option[start]).all()
-    applied = batch["action"]
-    navigating = option == 0
-    assert (applied[navigating][:, 3:] == 0).all() and (applied[~navigating][:, :3] == 0).all()
+    assert (batch["next", "level"].reshape(-1) == option).all()   # and the task applied it
     # The high level's transitions: one per finished option, rewards weighted 0.3 / 0.7.
     weight = torch.where(option == 0, 0.3, 0.7)
     per_step = torch.where(option == 0, batch["next", "reward_nav"].reshape(-1),
@@ -222,7 +243,8 @@ def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_shar
     high = algo._option_transitions(batch)
     assert high.shape[0] == 3              # the option begun at step 50 is still running
     for k, (start, end) in enumerate(((0, 20), (20, 40), (40, 50))):
-        assert float(high["next", "reward"][k]) == pytest.approx(float(per_step[start:end].sum()), abs=1e-5)
+        assert float(high["next", "reward"][k]) == pytest.approx(float(per_step[start:end].sum()),
+                                                                 abs=1e-5)
         torch.testing.assert_close(high["observation"][k], batch["obs_high"][start])
     assert high["next", "done"].reshape(-1).tolist() == [False, False, True]
     torch.testing.assert_close(high["next", "observation"][0], batch["obs_high"][20])
@@ -241,8 +263,8 @@ def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_shar
 
 def test_pretrained_hierarchy_runs_over_finished_low_level_runs(tmp_path):
     for task in ("navigation", "manipulation"):
-        done = run_cli("bench.train", f"task=kelo/{task}", "algo=ppo", "budget=smoke", "progress=false",
-                       f"hydra.run.dir={tmp_path / task}")
+        done = run_cli("bench.train", f"task=kelo/{task}", "algo=ppo", "budget=smoke",
+                       "progress=false", f"hydra.run.dir={tmp_path / task}")
         assert done.returncode == 0, done.stderr[-2000:]
     run = tmp_path / "whole_body"
     result = run_cli("bench.train", "task=kelo/whole_body", "algo=hrl_pretrained", "budget=smoke",
@@ -253,6 +275,7 @@ def test_pretrained_hierarchy_runs_over_finished_low_level_runs(tmp_path):
     assert (run / "trajectories.csv").exists()
     # The frozen low levels are the finished runs' policies, unchanged by the high level's training.
     trained = torch.load(run / "checkpoint" / "state.pt", weights_only=False)["algo"]
-    source = torch.load(tmp_path / "navigation" / "checkpoint" / "state.pt", weights_only=False)["algo"]
+    source = torch.load(tmp_path / "navigation" / "checkpoint" / "state.pt",
+                        weights_only=False)["algo"]
     for key, value in source["loss"].items():
         torch.testing.assert_close(trained["nav"]["loss"][key], value)

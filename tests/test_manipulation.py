@@ -42,16 +42,19 @@ def test_builds_in_state_and_pixel_modes_and_steps(task):
     pixels = make(task, "task.obs=wrist+fixed")
     check_env_specs(pixels)
     rollout = pixels.rollout(3)
-    assert rollout["next", "pixels"].shape == (3, 3 * 2 * 3, 84, 84)    # frame stack x cameras x RGB
+    # frame stack x cameras x RGB
+    assert rollout["next", "pixels"].shape == (3, 3 * 2 * 3, 84, 84)
     assert rollout["next", "pixels"].dtype == torch.uint8
-    assert rollout["next", "pixels"].float().std() > 5                 # an image, not a blank buffer
+    assert rollout["next", "pixels"].float().std() > 5   # an image, not a blank buffer
     assert "proprio" in rollout["next"]
 
 
 def test_object_poses_join_the_policy_input_only_when_asked():
-    plain, asked = make("robosuite/pick_place_can"), make("robosuite/pick_place_can", "task.object_obs=true")
+    plain = make("robosuite/pick_place_can")
+    asked = make("robosuite/pick_place_can", "task.object_obs=true")
     extra = 7 * len(plain.object_names)
-    assert asked.observation_spec["observation"].shape[-1] == plain.observation_spec["observation"].shape[-1] + extra
+    width = plain.observation_spec["observation"].shape[-1]
+    assert asked.observation_spec["observation"].shape[-1] == width + extra
     td = asked.reset()
     assert torch.allclose(td["observation"][-extra:], td["object_poses"].reshape(-1))
 
@@ -81,7 +84,8 @@ def _drive(env, waypoints):
         for _ in range(steps):
             goal = hold if target is None else np.asarray(target(env))
             action = np.zeros(env.action_spec.shape)
-            action[:3] = np.clip((goal - _eef(env)) / 0.05 * 0.8, -1, 1)   # OSC: 5 cm per unit action
+            # OSC: 5 cm per unit action
+            action[:3] = np.clip((goal - _eef(env)) / 0.05 * 0.8, -1, 1)
             action[-1] = gripper
             td = act(env, td, action)
     return td
@@ -92,14 +96,18 @@ def _object(env):
 
 
 SCRIPTS = {   # grasp with +1, open with -1
-    "robosuite/lift": [(lambda e: _object(e) + [0, 0, 0.08], -1, 40), (lambda e: _object(e), -1, 30),
+    "robosuite/lift": [(lambda e: _object(e) + [0, 0, 0.08], -1, 40),
+                       (lambda e: _object(e), -1, 30),
                        (None, 1, 15), (lambda e: _object(e) + [0, 0, 0.2], 1, 30)],
-    "obstructed/lift": [(lambda e: [*_eef(e)[:2], 1.05], -1, 20), (lambda e: [*_object(e)[:2], 1.05], -1, 40),
+    "obstructed/lift": [(lambda e: [*_eef(e)[:2], 1.05], -1, 20),
+                        (lambda e: [*_object(e)[:2], 1.05], -1, 40),
                         (lambda e: [*_object(e)[:2], 0.95], -1, 30), (lambda e: _object(e), -1, 30),
                         (None, 1, 15), (lambda e: [*_object(e)[:2], 1.12], 1, 60)],
-    "obstructed/push": [(lambda e: _object(e) + [-0.06, 0, 0.12], 1, 40), (lambda e: _object(e) + [-0.06, 0, 0], 1, 40),
+    "obstructed/push": [(lambda e: _object(e) + [-0.06, 0, 0.12], 1, 40),
+                        (lambda e: _object(e) + [-0.06, 0, 0], 1, 40),
                         (lambda e: [0.06, 0, _object(e)[2]], 1, 80)],
-    "obstructed/assembly": [(lambda e: [0.0, 0.05, 1.05], 1, 40), (lambda e: [0.08, -0.08, 1.05], 1, 40),
+    "obstructed/assembly": [(lambda e: [0.0, 0.05, 1.05], 1, 40),
+                            (lambda e: [0.08, -0.08, 1.05], 1, 40),
                             (lambda e: [0.08, -0.08, 0.80], 1, 40)],
 }
 
@@ -113,7 +121,8 @@ def test_a_waypoint_script_succeeds(task):
         assert td["obstacle_contacts"].item() == 0   # success there requires never touching the bin
 
 
-@pytest.mark.parametrize("task", ["assembly", "disassemble", "hammer", "bin_picking", "button_press_topdown"])
+@pytest.mark.parametrize("task", ["assembly", "disassemble", "hammer", "bin_picking",
+                                  "button_press_topdown"])
 def test_metaworld_expert_policy_succeeds(task):
     env = make("metaworld/base", f"task.name={task}")
     policy = ENV_POLICY_MAP[f"{task.replace('_', '-')}-v3"]()
@@ -124,20 +133,22 @@ def test_metaworld_expert_policy_succeeds(task):
         if td["success"].item():
             break
     assert td["success"].item()
-    assert stages[-1] == len(env.stage_names) and stages == sorted(stages)   # stages complete in plan order
+    # stages complete in plan order
+    assert stages[-1] == len(env.stage_names) and stages == sorted(stages)
 
 
 def _place(env, obj_name: str, position) -> None:
     scene = env.scene
-    joint = next(j for j in range(scene.model.njnt) if scene.model.body(scene.model.jnt_bodyid[j]).name == obj_name)
+    joint = next(j for j in range(scene.model.njnt)
+                 if scene.model.body(scene.model.jnt_bodyid[j]).name == obj_name)
     address = scene.model.jnt_qposadr[joint]
     scene.data.qpos[address:address + 7] = [*position, 1, 0, 0, 0]
     scene.data.qvel[scene.model.jnt_dofadr[joint]:scene.model.jnt_dofadr[joint] + 6] = 0
 
 
 ROBOSUITE_STAGED = ["pick_place_can", "pick_place_milk", "pick_place_cereal", "pick_place_bread",
-                    "pick_place_can_bread", "pick_place_cereal_milk", "nut_assembly", "nut_assembly_round",
-                    "nut_assembly_square"]
+                    "pick_place_can_bread", "pick_place_cereal_milk", "nut_assembly",
+                    "nut_assembly_round", "nut_assembly_square"]
 
 
 @pytest.mark.parametrize("task", ROBOSUITE_STAGED + ["door"])
@@ -166,8 +177,8 @@ def test_robosuite_success_configuration_flips_the_flags(task):
     assert all(flag for stage, flag in flags.items() if stage.startswith("place"))
 
 
-@pytest.mark.parametrize("task", ["microwave", "slide_cabinet", "light_switch", "top_left_burner", "kettle",
-                                  "ms3", "ms4", "ms5", "ms7", "ms10"])
+@pytest.mark.parametrize("task", ["microwave", "slide_cabinet", "light_switch", "top_left_burner",
+                                  "kettle", "ms3", "ms4", "ms5", "ms7", "ms10"])
 def test_kitchen_stages_complete_in_order_from_their_joint_goals(task):
     """Put each stage's element at its goal, one stage per step, in plan order: the stage count
     rises by one each time (upstream's reward pays each once) and the last one is success."""
@@ -182,7 +193,8 @@ def test_kitchen_stages_complete_in_order_from_their_joint_goals(task):
         td = act(env, td, np.zeros(7))
         assert td["stages_done"].item() == done, stage
         assert td["reward"].item() == 1.0
-    assert td["success"].item() and td["done"].item()   # upstream terminates once all tasks are done
+    # upstream terminates once all tasks are done
+    assert td["success"].item() and td["done"].item()
 
 
 def test_kitchen_end_effector_control_moves_the_hand_where_asked():
@@ -196,7 +208,8 @@ def test_kitchen_end_effector_control_moves_the_hand_where_asked():
 
 
 # ------------------------------------------------------------------------------ cameras, seeds
-@pytest.mark.parametrize("task,camera", [("robosuite/lift", "agentview"), ("metaworld/assembly", "corner"),
+@pytest.mark.parametrize("task,camera", [("robosuite/lift", "agentview"),
+                                         ("metaworld/assembly", "corner"),
                                          ("kitchen/kettle", "overview_right")])
 def test_depth_intrinsics_and_pose_project_an_object_to_its_pixel(task, camera):
     """An object's world position, projected with the env's K and camera pose, lands on a pixel
@@ -215,9 +228,12 @@ def test_depth_intrinsics_and_pose_project_an_object_to_its_pixel(task, camera):
     parts = [b for b in range(len(env.body_names)) if descends(env.scene.model, b, body)]
     window = td[f"segmentation_{camera}"][0, v - 2:v + 3, u - 2:u + 3]
     on_object = torch.isin(window, torch.tensor(parts))
-    assert on_object.any(), f"{name} not at its projected pixel ({u}, {v}): {window.unique().tolist()}"
-    depth = td[f"depth_{camera}"][0, v - 2:v + 3, u - 2:u + 3][on_object].double().min().item()   # front face
-    assert in_camera[2] - 0.2 < depth <= in_camera[2] + 0.01   # within the object's size of its origin
+    assert on_object.any(), (f"{name} not at its projected pixel ({u}, {v}): "
+                             f"{window.unique().tolist()}")
+    window_depth = td[f"depth_{camera}"][0, v - 2:v + 3, u - 2:u + 3]
+    depth = window_depth[on_object].double().min().item()   # the front face
+    # within the object's size of its origin
+    assert in_camera[2] - 0.2 < depth <= in_camera[2] + 0.01
 
 
 def test_fast_profile_wrist_image_matches_with_the_arm_drawn():
@@ -229,15 +245,16 @@ def test_fast_profile_wrist_image_matches_with_the_arm_drawn():
     assert np.array_equal(fast, cameras.rgb("robot0_eye_in_hand"))
 
 
-@pytest.mark.parametrize("task", ["robosuite/pick_place_can", "metaworld/assembly", "obstructed/push"])
+@pytest.mark.parametrize("task", ["robosuite/pick_place_can", "metaworld/assembly",
+                                  "obstructed/push"])
 def test_seeded_resets_repeat_and_seeds_differ(task):
     first, second, other = make(task, seed=4), make(task, seed=4), make(task, seed=5)
     a, b, c = (env.reset()["observation"] for env in (first, second, other))
     assert torch.equal(a, b) and not torch.equal(a, c)
 
 
-@pytest.mark.parametrize("task", ["robosuite/pick_place_can_bread", "metaworld/hammer", "kitchen/ms3",
-                                  "obstructed/lift"])
+@pytest.mark.parametrize("task", ["robosuite/pick_place_can_bread", "metaworld/hammer",
+                                  "kitchen/ms3", "obstructed/lift"])
 def test_resume_mid_episode_replays_the_same_steps(task):
     env = make(task, "task.obs=wrist", seed=2)
     generator = torch.Generator().manual_seed(0)
@@ -252,5 +269,14 @@ def test_resume_mid_episode_replays_the_same_steps(task):
     td = carry
     for action, expected in zip(actions[6:], after):
         td = act(resumed, td, action)
-        assert torch.equal(td["pixels"], expected["pixels"]) and torch.equal(td["reward"], expected["reward"])
+        assert torch.equal(td["pixels"], expected["pixels"])
+        assert torch.equal(td["reward"], expected["reward"])
         assert torch.equal(td["proprio"], expected["proprio"])
+
+
+def test_info_declares_each_methods_metrics_and_obs_modes():
+    e2e = tasks.info(compose_cfg("task=obstructed/push").task)
+    psl = tasks.info(compose_cfg("task=obstructed/push", "task.method=psl").task)
+    assert e2e.metrics == ("stages_done", "obstacle_contacts")
+    assert psl.metrics[:2] == e2e.metrics and "seq_failed" in psl.metrics   # PSL's after the task's
+    assert "local_state" in psl.obs_modes and "local_state" not in e2e.obs_modes

@@ -1,8 +1,39 @@
-"""bench.perf --quick writes its table: every check, both rates, ratio and target per row."""
+"""bench.perf --quick writes its table: every check, both rates, ratio and target per row; ours is
+measured through the seams, and the simulators are bench/baselines.py's alone."""
+import ast
+
 import numpy as np
 import pandas as pd
 
-from tests.conftest import run_cli
+from tests.conftest import ROOT, run_cli
+
+SIMULATORS = {"mujoco", "dm_control", "dm_env", "gymnasium", "gymnasium_robotics", "robosuite",
+              "metaworld", "stable_baselines3"}
+
+
+def imported_modules(path) -> set[str]:
+    """Every module a source file imports, at any depth (lazy imports included)."""
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            names |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            names.add(node.module)
+    return names
+
+
+def test_only_baselines_imports_simulators():
+    for path in sorted((ROOT / "bench").glob("*.py")):
+        if path.name != "baselines.py":
+            simulators = {name.split(".")[0] for name in imported_modules(path)} & SIMULATORS
+            assert not simulators, f"bench/{path.name} imports {sorted(simulators)}"
+
+
+def test_perf_reaches_ours_only_through_the_seams():
+    # tasks.make / tasks.plain and algos.build: no family module, no algorithm's internals
+    internals = {name for name in imported_modules(ROOT / "bench" / "perf.py")
+                 if name.startswith(("tasks.", "algos."))}
+    assert not internals
 
 
 def test_perf_quick_writes_csv_and_markdown(tmp_path):

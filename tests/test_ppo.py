@@ -17,12 +17,14 @@ def _ppo(*overrides):
 
 def _batch(n=64, seed=0):
     g = torch.Generator().manual_seed(seed)
-    obs = torch.randn(n + 1, 3, generator=g) * torch.tensor([1.0, 10.0, 0.01]) + torch.tensor([5.0, -3.0, 0.5])
+    obs = (torch.randn(n + 1, 3, generator=g) * torch.tensor([1.0, 10.0, 0.01])
+           + torch.tensor([5.0, -3.0, 0.5]))
     reward = torch.randn(n, 1, generator=g) * 50.0
     done = torch.zeros(n, 1, dtype=torch.bool)
     done[-1] = True
     return TensorDict({"observation": obs[:-1], "next": TensorDict(
-        {"observation": obs[1:], "reward": reward, "done": done, "terminated": done.clone()}, [n])}, [n])
+        {"observation": obs[1:], "reward": reward, "done": done, "terminated": done.clone()},
+        [n])}, [n])
 
 
 def test_running_statistics_equal_the_moments_of_all_batches_seen():
@@ -36,7 +38,8 @@ def test_running_statistics_equal_the_moments_of_all_batches_seen():
     torch.testing.assert_close(norm.var, seen.var(0, unbiased=False), rtol=1e-4, atol=1e-7)
     standardised = norm(seen)
     torch.testing.assert_close(standardised.mean(0)[:2], torch.zeros(2), atol=1e-4, rtol=0)
-    torch.testing.assert_close(standardised.std(0, unbiased=False)[:2], torch.ones(2), atol=1e-2, rtol=0)
+    torch.testing.assert_close(standardised.std(0, unbiased=False)[:2], torch.ones(2), atol=1e-2,
+                               rtol=0)
 
 
 def test_the_policy_acts_on_standardised_observations_and_keeps_the_raw_ones():
@@ -53,7 +56,8 @@ def test_the_policy_acts_on_standardised_observations_and_keeps_the_raw_ones():
     torch.testing.assert_close(ppo.obs_norm.mean, batch["observation"].mean(0))
     acted = ppo.act(td.clone(), explore=False)
     assert acted["observation"].equal(td["observation"])
-    logits = ppo.actor.module[0](TensorDict({"observation": ppo.obs_norm(td["observation"])}, []))["logits"]
+    logits = ppo.actor.module[0](
+        TensorDict({"observation": ppo.obs_norm(td["observation"])}, []))["logits"]
     torch.testing.assert_close(acted["logits"], logits)
     # A saved policy carries its statistics.
     restored = _ppo("algo.obs_norm=true")

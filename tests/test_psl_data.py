@@ -24,8 +24,10 @@ EXPECTED = {
     "robosuite/pick_place_cereal": ["grasp cereal", "place cereal"],
     "robosuite/pick_place_bread": ["grasp bread", "place bread"],
     "robosuite/pick_place_can_bread": ["grasp can", "place can", "grasp bread", "place bread"],
-    "robosuite/pick_place_cereal_milk": ["grasp cereal", "place cereal", "grasp milk", "place milk"],
-    "robosuite/nut_assembly": ["grasp roundnut", "place roundnut", "grasp squarenut", "place squarenut"],
+    "robosuite/pick_place_cereal_milk": ["grasp cereal", "place cereal", "grasp milk",
+                                         "place milk"],
+    "robosuite/nut_assembly": ["grasp roundnut", "place roundnut", "grasp squarenut",
+                               "place squarenut"],
     "robosuite/nut_assembly_round": ["grasp roundnut", "place roundnut"],
     "robosuite/nut_assembly_square": ["grasp squarenut", "place squarenut"],
     "metaworld/assembly": ["grasp wrench", "place peg"],
@@ -69,13 +71,15 @@ def configs(family: str) -> set[str]:
 def test_every_task_config_has_plan_data(family):
     data = plans.load(family)
     assert set(data) == {"skills", "tasks"}
-    assert set(data["tasks"]) == configs(family) == {t.split("/")[1] for t in TASKS if t.startswith(family)}
+    suite_tasks = {t.split("/")[1] for t in TASKS if t.startswith(family)}
+    assert set(data["tasks"]) == configs(family) == suite_tasks
 
 
 def test_stage_names_are_the_ones_the_suites_hard_coded():
     for task, names in EXPECTED.items():
         assert [f"{op} {target}" for op, target in plans.stages(*task.split("/"))] == names, task
-    assert plans.stages("metaworld", "reach") is None   # not a PSL task: the suite's one "solve" stage
+    # not a PSL task: the suite's one "solve" stage
+    assert plans.stages("metaworld", "reach") is None
 
 
 def test_the_suites_read_their_plans_from_the_data():
@@ -107,8 +111,8 @@ def test_plans_name_known_objects_and_operators(task):
 
 
 def _skill_pattern(skill: str) -> re.Pattern:
-    words = [r"(?P<x>.+)" if w == "X" else r"(?:on/in|onto|into|on|in)" if w == "on/in" else re.escape(w)
-             for w in skill.split()]
+    words = [r"(?P<x>.+)" if w == "X" else r"(?:on/in|onto|into|on|in)" if w == "on/in"
+             else re.escape(w) for w in skill.split()]
     return re.compile(r"\s+".join(words))
 
 
@@ -122,7 +126,8 @@ def test_skills_map_to_operators_and_saycan_plans_use_them(family):
         assert e["saycan_plan"], name
         for said in e["saycan_plan"]:
             # Templates without X first ("place hammer" is not some "place ... X").
-            for skill, target in sorted(data["skills"].items(), key=lambda kv: "X" in kv[0].split()):
+            for skill, target in sorted(data["skills"].items(),
+                                        key=lambda kv: "X" in kv[0].split()):
                 match = _skill_pattern(skill).fullmatch(said)
                 if match:
                     obj = match.group("x") if target["object"] == "X" else target["object"]
@@ -150,7 +155,8 @@ def scenes():
                 cache[task] = {
                     "stage_names": list(env.stage_names), "body_names": list(env.body_names),
                     "joints": {model.joint(j).name for j in range(model.njnt)},
-                    "segmentation": {cam: td[f"segmentation_{cam}"].numpy() for cam in cfg.fixed_cameras}}
+                    "segmentation": {cam: td[f"segmentation_{cam}"].numpy()
+                                     for cam in cfg.fixed_cameras}}
             finally:
                 env.close()
         return cache[task]
@@ -168,5 +174,6 @@ def test_grounding_exists_in_the_scene_and_plan_objects_are_seen(task, scenes):
             assert grounding["joint"] in scene["joints"], name
     for name in dict.fromkeys(obj for obj, _ in e["plan"]):
         ids = [scene["body_names"].index(b) for b in e["objects"][name]["bodies"]]
-        pixels = {cam: int(sum((seg == i).sum() for i in ids)) for cam, seg in scene["segmentation"].items()}
+        pixels = {cam: int(sum((seg == i).sum() for i in ids))
+                  for cam, seg in scene["segmentation"].items()}
         assert max(pixels.values()) >= 1, f"{task}: {name!r} is seen by no fixed camera: {pixels}"

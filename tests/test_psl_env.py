@@ -63,7 +63,8 @@ def test_teleport_and_plan_modes_end_at_the_same_stage_region():
 
 
 def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
-    env, saycan = make("robosuite/lift", "plan.prompt=skills", "psl.stage_horizon=50")   # as psl_saycan
+    # as the psl_saycan experiment runs it
+    env, saycan = make("robosuite/lift", "plan.prompt=skills", "psl.stage_horizon=50")
     steps = episode(env, saycan)
     last = steps[-1]
     assert last["success"].item() and last["terminated"].item()
@@ -72,7 +73,8 @@ def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
 
 
 def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
-    env, saycan = make("robosuite/lift", "seq.back_off=[]")   # no target pose to try: no IK solution
+    # no target pose to try: no IK solution
+    env, saycan = make("robosuite/lift", "seq.back_off=[]")
     td = env.reset()
     assert not td["done"].item()
     assert "IK" in env.last_sequencing["reason"]
@@ -84,7 +86,8 @@ def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
 def test_a_planning_failure_never_crashes_a_run(tmp_path):
     run = tmp_path / "run"
     result = run_cli("bench.train", "task=robosuite/lift", *PSL, "algo=saycan", "seq.back_off=[]",
-                     "budget=smoke", "budget.eval_episodes=1", "progress=false", f"hydra.run.dir={run}")
+                     "budget=smoke", "budget.eval_episodes=1", "progress=false",
+                     f"hydra.run.dir={run}")
     assert result.returncode == 0, result.stderr
     row = (run / "eval.csv").read_text().splitlines()
     values = dict(zip(row[0].split(","), row[-1].split(",")))
@@ -105,6 +108,8 @@ def test_same_seed_same_episode_and_resume_mid_episode_replays():
     rest = [env.step(saycan.act(td, explore=False))["next"]]
     fresh, scripted = make("robosuite/lift")
     fresh.set_state(state)
+    # the orientation IK keeps is the saved env's first reset's, not unset
+    assert np.array_equal(fresh.sequencer.home_rotation, env.sequencer.home_rotation)
     scripted.phase = phase
     replay = fresh.step(scripted.act(td, explore=False))["next"]
     assert torch.equal(rest[0]["observation"], replay["observation"])
@@ -113,16 +118,20 @@ def test_same_seed_same_episode_and_resume_mid_episode_replays():
 def test_corrupt_plan_is_used_and_recorded():
     cfg = compose_cfg("task=metaworld/hammer", *PSL, "plan.corrupt=swap")
     env = tasks.make(cfg.task, seed=0)
-    assert [s.operator for s in env.plan] == ["push", "grasp"]      # §G: grasp the hammer, push the nail
-    assert cfg.plan.corrupt == "swap"   # the run's config.yaml holds it (the record's resolved config)
+    # §G: grasp the hammer, push the nail
+    assert [s.operator for s in env.plan] == ["push", "grasp"]
+    # the run's config.yaml holds it (the record's resolved config)
+    assert cfg.plan.corrupt == "swap"
 
 
-def test_an_llm_plan_naming_only_absent_objects_is_one_line_exit_2(endpoint, tmp_path, monkeypatch):  # noqa: F811
+def test_an_llm_plan_naming_only_absent_objects_is_one_line_exit_2(
+        endpoint, tmp_path, monkeypatch):  # noqa: F811
     server, _ = endpoint
     server.reply_text[0] = '[("purple elephant", "grasp")]'
     url = f"http://127.0.0.1:{server.server_address[1]}/v1"
-    result = run_cli("bench.train", "task=robosuite/lift", *PSL, "plan.source=llm", f"plan.llm.url={url}",
-                     "plan.llm.api_key_env=TEST_PLAN_KEY", f"plan.llm.cache_dir={tmp_path / 'plans'}",
+    result = run_cli("bench.train", "task=robosuite/lift", *PSL, "plan.source=llm",
+                     f"plan.llm.url={url}", "plan.llm.api_key_env=TEST_PLAN_KEY",
+                     f"plan.llm.cache_dir={tmp_path / 'plans'}",
                      f"hydra.run.dir={tmp_path / 'run'}")
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()

@@ -87,7 +87,8 @@ def test_six_views_of_a_box_give_its_surface_and_centroid():
     points = perception.object_points(views, "box")
     assert 0 < len(points) < len(raw)
     assert np.linalg.norm(perception.object_position(views, "box") - centre) < 2e-3
-    assert perception.object_position([box_view(look_at(eyes[0], centre), low - 5, high - 5)], "box") is None
+    elsewhere = box_view(look_at(eyes[0], centre), low - 5, high - 5)
+    assert perception.object_position([elsewhere], "box") is None
 
 
 def test_crop_keeps_the_box_inclusive():
@@ -98,7 +99,8 @@ def test_crop_keeps_the_box_inclusive():
 def test_voxel_downsample_keeps_one_centroid_per_voxel_in_a_fixed_order():
     rng = np.random.default_rng(0)
     corners = np.array([[0, 0, 0], [1, 0, 0], [0, 2, 1], [3, 3, 3]]) * 0.01
-    groups = [corner + rng.uniform(0.0005, 0.0095, (n, 3)) for corner, n in zip(corners, (1, 5, 9, 30))]
+    groups = [corner + rng.uniform(0.0005, 0.0095, (n, 3))
+              for corner, n in zip(corners, (1, 5, 9, 30))]
     points = np.concatenate(groups)
     out = voxel_downsample(points, 0.01)
     assert len(out) == 4
@@ -155,14 +157,17 @@ def test_simulator_segmenter_maps_body_ids_and_descendants():
 @pytest.mark.parametrize("angle", [-1.2, -0.5, 0.0, 0.3, 1.0, 1.5, 2.0])
 def test_principal_axis_angle_of_a_rotated_rod(angle):
     rng = np.random.default_rng(2)
-    rod = np.column_stack([rng.normal(0, 0.003, 500), rng.normal(0, 0.003, 500), rng.uniform(-0.05, 0.05, 500)])
+    rod = np.column_stack([rng.normal(0, 0.003, 500), rng.normal(0, 0.003, 500),
+                           rng.uniform(-0.05, 0.05, 500)])
     c, s = np.cos(angle), np.sin(angle)
     about_y = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
     tilt = np.array([[1, 0, 0], [0, np.cos(0.3), -np.sin(0.3)], [0, np.sin(0.3), np.cos(0.3)]])
     expected = (angle + np.pi / 2) % np.pi - np.pi / 2          # a line: angles mod pi
-    assert principal_axis_angle(rod @ about_y.T + [0.4, 0.1, 1.0], axis=[0, 1, 0]) == pytest.approx(expected, abs=0.02)
+    moved = rod @ about_y.T + [0.4, 0.1, 1.0]
+    assert principal_axis_angle(moved, axis=[0, 1, 0]) == pytest.approx(expected, abs=0.02)
     # tilted out of the plane (toward the axis), its projection still makes the same angle
-    assert principal_axis_angle(rod @ tilt.T @ about_y.T, axis=[0, 1, 0]) == pytest.approx(expected, abs=0.02)
+    tilted = rod @ tilt.T @ about_y.T
+    assert principal_axis_angle(tilted, axis=[0, 1, 0]) == pytest.approx(expected, abs=0.02)
     with pytest.raises(ValueError, match="parallel"):
         principal_axis_angle(rod, axis=[0, 0, 1])
 
@@ -184,7 +189,8 @@ def test_red_cube_position_from_two_calibrated_views(seed):
     estimate = perception.object_position(views, "red cube")
     error = estimate - truth
     print(f"seed {seed}: cube at {np.round(truth, 4)}, error {np.linalg.norm(error) * 100:.2f} cm "
-          f"(x, y, z: {np.round(error * 100, 2)} cm), {len(perception.object_points(views, 'red cube'))} points")
+          f"(x, y, z: {np.round(error * 100, 2)} cm), "
+          f"{len(perception.object_points(views, 'red cube'))} points")
     assert np.linalg.norm(error) < 0.015
 
     scene = perception.scene_points(views)

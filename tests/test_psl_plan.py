@@ -1,5 +1,6 @@
 """PSL's Plan module (tasks/psl/plan.py): parsing and filtering LLM answers, prompts, the cached
-LLM client against a local fake endpoint, wrong plans, SayCan skill plans, and the real plan data."""
+LLM client against a local fake endpoint, wrong plans, SayCan skill plans, and the real plan
+data."""
 import http.server
 import json
 import re
@@ -35,18 +36,23 @@ GOOD = {  # LLM answer -> the plan after parsing and §D.1's filter
     "pairs in brackets": '[["can", "grasp"], ["bin 1", "place"]]',
     "bare words": "[(can, grasp), (bin 1, place)]",
     "unclosed list": '[("can", "grasp"), ("bin 1", "place")',
-    "brackets in prose first": 'Conditions ["grasp", "place"] [v1]: [("can", "grasp"), ("bin 1", "place")]',
-    "unknown object dropped": ('[("can", "grasp"), ("bin 7", "place"), ("bin 1", "place")]', CAN_PLAN),
-    "unknown operator dropped": ('[("can", "grasp"), ("can", "shake"), ("bin 1", "place")]', CAN_PLAN),
-    "hallucinated object and operator": ('[("table", "wipe"), ("can", "grasp"), ("bin 1", "place")]',
-                                         CAN_PLAN),
+    "brackets in prose first":
+        'Conditions ["grasp", "place"] [v1]: [("can", "grasp"), ("bin 1", "place")]',
+    "unknown object dropped":
+        ('[("can", "grasp"), ("bin 7", "place"), ("bin 1", "place")]', CAN_PLAN),
+    "unknown operator dropped":
+        ('[("can", "grasp"), ("can", "shake"), ("bin 1", "place")]', CAN_PLAN),
+    "hallucinated object and operator":
+        ('[("table", "wipe"), ("can", "grasp"), ("bin 1", "place")]', CAN_PLAN),
 }
 BAD = {  # LLM answer -> PlanError message part
     "empty list": ("[]", "empty list"),
     "unbalanced, nothing recoverable": ('[("can", "gra', "unbalanced brackets"),
-    "non-pair element": ('[("can", "grasp"), "place"]', "element 2 ('place') is not an (object, operator) pair"),
+    "non-pair element": ('[("can", "grasp"), "place"]',
+                         "element 2 ('place') is not an (object, operator) pair"),
     "triple": ('[("can", "grasp", "fast")]', "is not an (object, operator) pair"),
-    "non-pair, mixed quotes": ("[(\"can', \"grasp\"), (\"bin')]", "is not an (object, operator) pair"),
+    "non-pair, mixed quotes": ("[(\"can', \"grasp\"), (\"bin')]",
+                               "is not an (object, operator) pair"),
     "only prose": ("I am sorry, I cannot help with that.", "no plan list found"),
     "all stages hallucinated": ('[("table", "grasp"), ("can", "wipe")]',
                                 "every stage of the plan was hallucinated"),
@@ -69,28 +75,31 @@ def test_bad_llm_answers_raise_one_line(name):
 
 
 def test_filter_reports_what_it_dropped_and_why():
-    kept, dropped = plan.filter_plan([("Can", "grasp"), ("bin 7", "place"), ("milk", "shake")], SCENE)
+    kept, dropped = plan.filter_plan([("Can", "grasp"), ("bin 7", "place"), ("milk", "shake")],
+                                     SCENE)
     assert kept == [Stage("can", "grasp")]
     assert dropped == [("bin 7", "place", "unknown object 'bin 7'"),
                        ("milk", "shake", "unknown operator 'shake'")]
-    with pytest.raises(PlanError, match=r"valid objects: can, bin 1.*valid operators: grasp, place"):
+    valid = r"valid objects: can, bin 1.*valid operators: grasp, place"
+    with pytest.raises(PlanError, match=valid):
         plan.filter_plan([("bin 7", "place")], SCENE)
 
 
 def test_prompt_is_the_appendix_template():
     assert plan.prompt("lift the red cube") == (
-        "Stage termination conditions: (grasp, place, push, open, close, turn). Task description: "
-        "lift the red cube. Give me a simple plan to solve the task using only the stage termination "
-        "conditions. Make sure the plan follows the formatting specified below and make sure to take "
-        "into account object geometry. Formatting of output: a list in which each element looks like: "
-        "(<object/region>, <operator>). Don't output anything else.")
+        "Stage termination conditions: (grasp, place, push, open, close, turn). Task "
+        "description: lift the red cube. Give me a simple plan to solve the task using only the "
+        "stage termination conditions. Make sure the plan follows the formatting specified below "
+        "and make sure to take into account object geometry. Formatting of output: a list in "
+        "which each element looks like: (<object/region>, <operator>). Don't output anything "
+        "else.")
     assert plan.prompt("can goes into bin 1.") == plan.prompt("can goes into bin 1")
     assert plan.skill_prompt(["pick can", "put can on/in X"], "can goes into bin 1") == (
-        "Given the following library of robot skills: pick can, put can on/in X. Task description: "
-        "can goes into bin 1. Give me a simple plan to solve the task using only the provided skill "
-        "library. Make sure the plan follows the formatting specified below and make sure to take "
-        "into account object geometry. Formatting of output: a list of robot skills. "
-        "Don't output anything else.")
+        "Given the following library of robot skills: pick can, put can on/in X. Task "
+        "description: can goes into bin 1. Give me a simple plan to solve the task using only the "
+        "provided skill library. Make sure the plan follows the formatting specified below and "
+        "make sure to take into account object geometry. Formatting of output: a list of robot "
+        "skills. Don't output anything else.")
 
 
 # ----------------------------------------------------------------------------- the LLM client
@@ -112,7 +121,8 @@ def endpoint(no_proxy):
     class Handler(http.server.BaseHTTPRequestHandler):
         def do_POST(self):
             body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
-            requests.append({"path": self.path, "auth": self.headers["Authorization"], "body": body})
+            requests.append({"path": self.path, "auth": self.headers["Authorization"],
+                             "body": body})
             reply = json.dumps({"choices": [{"message": {"role": "assistant",
                                                          "content": reply_text[0]}}]}).encode()
             self.send_response(200)
@@ -147,14 +157,17 @@ def test_client_asks_once_then_answers_from_cache_offline(endpoint, tmp_path):
     chat = client(url, tmp_path)
     assert chat.complete("my prompt") == '[("can", "grasp")]'
     assert requests == [{"path": "/v1/chat/completions", "auth": "Bearer sk-test", "body": {
-        "model": "gpt-4", "temperature": 0, "messages": [{"role": "user", "content": "my prompt"}]}}]
+        "model": "gpt-4", "temperature": 0,
+        "messages": [{"role": "user", "content": "my prompt"}]}}]
     record = json.loads(chat.cache_path("my prompt").read_text())
-    assert record == {"model": "gpt-4", "prompt": "my prompt", "response": '[("can", "grasp")]', "url": url}
+    assert record == {"model": "gpt-4", "prompt": "my prompt", "response": '[("can", "grasp")]',
+                      "url": url}
     assert [p.suffix for p in (tmp_path / "plans").iterdir()] == [".json"]  # no tmp file left
 
     server.shutdown()
     server.server_close()
-    assert client(url, tmp_path, key_env="UNSET_PLAN_KEY").complete("my prompt") == '[("can", "grasp")]'
+    offline = client(url, tmp_path, key_env="UNSET_PLAN_KEY")
+    assert offline.complete("my prompt") == '[("can", "grasp")]'
     assert len(requests) == 1
     with pytest.raises(PlanError, match="unreachable"):  # a new prompt does need the endpoint
         chat.complete("another prompt")
@@ -172,14 +185,16 @@ def test_unreachable_endpoint_is_one_line(no_proxy, tmp_path):
         client(url, tmp_path).complete("p")
     message = str(info.value)
     assert message.startswith(f"plan.llm.url {url} unreachable: ")
-    assert message.endswith("; use plan.source=cached or check the endpoint") and "\n" not in message
+    assert message.endswith("; use plan.source=cached or check the endpoint")
+    assert "\n" not in message
     assert not (tmp_path / "plans").exists() or not any((tmp_path / "plans").iterdir())
 
 
 def test_missing_api_key_names_the_variable(no_proxy, monkeypatch, tmp_path):
     monkeypatch.delenv("UNSET_PLAN_KEY", raising=False)
     with pytest.raises(PlanError, match="UNSET_PLAN_KEY"):
-        client(f"http://127.0.0.1:{free_port()}/v1", tmp_path, key_env="UNSET_PLAN_KEY").complete("p")
+        url = f"http://127.0.0.1:{free_port()}/v1"
+        client(url, tmp_path, key_env="UNSET_PLAN_KEY").complete("p")
 
 
 FAKE_DATA = {"skills": SKILLS_FOR_DATA, "tasks": {"can": {
@@ -211,11 +226,13 @@ def test_make_plan_from_the_llm_filters_and_corrupts(endpoint, fake_data, tmp_pa
     assert plan.make_plan({"source": "cached", "corrupt": None}, "robosuite", "can") == CAN_PLAN
 
     server.reply_text[0] = "['pick can', 'put can in bin 2']"
-    assert plan.make_skill_plan(cfg, "robosuite", "can") == [Stage("can", "grasp"), Stage("bin 2", "place")]
+    assert plan.make_skill_plan(cfg, "robosuite", "can") == [Stage("can", "grasp"),
+                                                             Stage("bin 2", "place")]
     assert requests[1]["body"]["messages"][0]["content"].startswith(
-        "Given the following library of robot skills: pick can, put can on/in X. Task description: "
-        "can goes into bin 1. Give me")
-    assert plan.make_skill_plan({"source": "cached", "corrupt": None}, "robosuite", "can") == CAN_PLAN
+        "Given the following library of robot skills: pick can, put can on/in X. Task "
+        "description: can goes into bin 1. Give me")
+    cached = {"source": "cached", "corrupt": None}
+    assert plan.make_skill_plan(cached, "robosuite", "can") == CAN_PLAN
     with pytest.raises(PlanError, match="no plan for task robosuite/lift; tasks with plans: can"):
         plan.make_plan({"source": "cached", "corrupt": None}, "robosuite", "lift")
     with pytest.raises(PlanError, match="valid: cached, llm"):
@@ -234,7 +251,8 @@ def test_corruptions_change_the_plan_deterministically(kind):
     assert wrong == plan.corrupt(TWO_STAGE, kind, SCENE, seed=0)
     for good, bad in zip(TWO_STAGE, wrong):
         if kind == "wrong_object":
-            assert bad.object != good.object and bad.object in SCENE and bad.operator == good.operator
+            assert bad.object != good.object and bad.object in SCENE
+            assert bad.operator == good.operator
         if kind == "wrong_operator":
             assert bad.operator != good.operator and bad.operator in plan.OPERATORS
     if kind != "swap":  # some seed gives another wrong plan
@@ -305,7 +323,8 @@ APPENDIX_PLANS = {
     "milk goes into in bin 2, cereal in bin 3": [("cereal", "grasp"), ("bin 3", "place"),
                                                  ("milk", "grasp"), ("bin 2", "place")],
     "the silver nut goes on the silver peg and the gold nut goes on the gold peg": [
-        ("silver nut", "grasp"), ("silver peg", "place"), ("gold nut", "grasp"), ("gold peg", "place")],
+        ("silver nut", "grasp"), ("silver peg", "place"), ("gold nut", "grasp"),
+        ("gold peg", "place")],
     "the gold nut goes on the gold peg": [("gold nut", "grasp"), ("gold peg", "place")],
     "the silver nut goes on the silver peg": [("silver nut", "grasp"), ("silver peg", "place")],
     "lift the red cube": [("red cube", "grasp")],
@@ -313,14 +332,16 @@ APPENDIX_PLANS = {
     "put the green wrench on the maroon peg": [("green wrench", "grasp"), ("maroon peg", "place")],
     "remove the green wrench from the peg": [("green wrench", "grasp")],
     "use the red hammer to push in the nail": [("red hammer", "grasp"), ("nail", "push")],
-    "move the cube in the red bin into the blue bin": [("cube in red bin", "grasp"), ("blue bin", "place")],
+    "move the cube in the red bin into the blue bin": [("cube in red bin", "grasp"),
+                                                       ("blue bin", "place")],
     "pull the microwave door open": [("microwave door handle", "open")],
     "use the rightmost vertical bar to slide the door": [("rightmost vertical bar", "open")],
     "use the round knob to flick the light switch": [("knob", "turn")],
     "rotate the top left burner with the red tip": [("top left burner with the red tip", "turn")],
     "move the kettle forward": [("kettle", "push")],
     "lift red can from wooden bin": [("red can", "grasp")],
-    "move the table leg, which is already in your hand, into the empty hole": [("empty hole", "place")],
+    "move the table leg, which is already in your hand, into the empty hole":
+        [("empty hole", "place")],
     "push the red block onto the green circle": [("red block", "grasp")],
 }
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
@@ -350,6 +371,6 @@ def test_cached_plans_are_the_appendix_plans(family):
 @pytest.mark.parametrize("family", FAMILIES)
 def test_task_without_plan_names_those_with_one(family):
     data = real_data(family)
-    with pytest.raises(PlanError, match=re.escape(f"no plan for task {family}/nope; tasks with plans: "
-                                                  + ", ".join(data["tasks"]))):
+    message = f"no plan for task {family}/nope; tasks with plans: " + ", ".join(data["tasks"])
+    with pytest.raises(PlanError, match=re.escape(message)):
         plan.make_plan({"source": "cached", "corrupt": None}, family, "nope")

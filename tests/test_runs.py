@@ -15,9 +15,9 @@ from bench.record import EVAL_COLUMNS
 from tests.conftest import ROOT, compose_cfg, run_cli
 
 
-
 def _can_act(task: str, algo: str) -> bool:
-    """Pairs the suite refuses (Q-tables or DQN on continuous actions) are tested in test_bad_input."""
+    """Pairs the suite refuses (Q-tables or DQN on continuous actions) are tested in
+    test_bad_input."""
     name, *extra = task.split()
     try:
         validate(compose_cfg(f"task={name}", *extra, f"algo={algo}"))
@@ -28,17 +28,19 @@ def _can_act(task: str, algo: str) -> bool:
 
 MANIPULATION = ("robosuite", "metaworld", "kitchen", "obstructed")
 TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
-SMOKE_TASKS = [t for t in TASK_CONFIGS if not t.startswith(MANIPULATION)] + ["dmc/cartpole_swingup task.obs=fixed"]
+SMOKE_TASKS = ([t for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
+               + ["dmc/cartpole_swingup task.obs=fixed"])
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
          if _can_act(task, algo)]
 # The manipulation suites' E2E baselines on every task (PSL appendix §E): SAC from state, DrQ-v2
 # from the wrist and fixed cameras; every other algorithm on one task of each suite.
 # Episodes of 50 steps keep their evaluations at smoke length.
-PAIRS += [(f"{task} task.horizon=50", "sac") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
+PAIRS += [(f"{task} task.horizon=50", "sac") for task in TASK_CONFIGS
+          if task.startswith(MANIPULATION)]
 PAIRS += [(f"{task} task.horizon=50 task.obs=wrist+fixed", "drqv2") for task in TASK_CONFIGS
           if task.startswith(MANIPULATION)]
-PAIRS += [(f"{task} task.horizon=50", algo) for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3",
-                                                         "obstructed/push")
+PAIRS += [(f"{task} task.horizon=50", algo)
+          for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3", "obstructed/push")
           for algo in options("algo") if algo not in ("sac", "drqv2") and _can_act(task, algo)]
 # PSL's env under its learners: SAC on the local state, DrQ-v2 on the wrist camera (PSL's own).
 PAIRS += [("robosuite/lift task.method=psl task.obs=local_state", "sac"),
@@ -95,7 +97,8 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
                  "algo.learning_starts_batches=2" if algo == "dqn" else "seed=3"]
     for name in ("a", "b"):
         assert train(tmp_path / name, *overrides).returncode == 0
-    pd.testing.assert_frame_equal(_eval_without_wall(tmp_path / "a"), _eval_without_wall(tmp_path / "b"))
+    pd.testing.assert_frame_equal(_eval_without_wall(tmp_path / "a"),
+                                  _eval_without_wall(tmp_path / "b"))
     other = train(tmp_path / "c", *overrides, "seed=1")
     assert other.returncode == 0
     assert not _eval_without_wall(tmp_path / "c").equals(_eval_without_wall(tmp_path / "a")) or \
@@ -119,7 +122,8 @@ RESUMABLE = {
     # at a batch end
     "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120", "algo=hrl_joint",
                   "budget.total_steps=1200", "budget.eval_every=300", "budget.eval_episodes=1",
-                  "algo.frames_per_batch=150", "algo.n_low=7", "algo.low.epochs=2", "algo.high.epochs=2"],
+                  "algo.frames_per_batch=150", "algo.n_low=7", "algo.low.epochs=2",
+                  "algo.high.epochs=2"],
 }
 
 
@@ -146,7 +150,8 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
 
     resumed = train(killed, *overrides)
     assert resumed.returncode == 0, resumed.stderr[-2000:]
-    pd.testing.assert_frame_equal(_eval_without_wall(killed), _eval_without_wall(tmp_path / "whole"))
+    pd.testing.assert_frame_equal(_eval_without_wall(killed),
+                                  _eval_without_wall(tmp_path / "whole"))
     train_whole = pd.read_csv(tmp_path / "whole" / "train.csv").drop(columns=["fps"])
     train_resumed = pd.read_csv(killed / "train.csv").drop(columns=["fps"])
     pd.testing.assert_frame_equal(train_resumed, train_whole)
@@ -187,7 +192,8 @@ def test_failed_run_in_a_sweep_is_recorded_and_the_sweep_goes_on(tmp_path):
     assert "no_such_shaping" in failed[0]["error"]
 
     board = tmp_path / "board.csv"
-    assert run_cli("bench.leaderboard", "--records", str(sweep), "--out", str(board)).returncode == 0
+    assert run_cli("bench.leaderboard", "--records", str(sweep),
+                   "--out", str(board)).returncode == 0
     rows = pd.read_csv(board, keep_default_na=False)
     # the two runs differ in config, so each is its own row: the failed one counts as a failure
     failed_row = rows[rows.variant.str.contains("no_such_shaping")]

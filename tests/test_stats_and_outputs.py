@@ -1,4 +1,5 @@
-"""Statistics against hand-computed values; leaderboard, tables and plots from a fixture of records."""
+"""Statistics against hand-computed values; leaderboard, tables and plots from a fixture of
+records."""
 import json
 from pathlib import Path
 
@@ -53,7 +54,8 @@ def _write_run(root: Path, task, algo, seed, steps_to_target, status="completed"
     curve = [50.0, 20.0, steps_to_target]
     pd.DataFrame({"frames": [0, 100, 200], "env_steps": [0, 100, 200], "updates": [0, 50, 150],
                   "episodes": [0, 4, 9], "wall_s": [0, 1, 2], "return_mean": [-5, 0, 5],
-                  "return_std": [0, 1, 1], "success_rate": [0, 0.5, 1.0], "ep_len_mean": [50, 20, 3],
+                   "return_std": [0, 1, 1], "success_rate": [0, 0.5, 1.0],
+                   "ep_len_mean": [50, 20, 3],
                   "n_episodes": [20] * 3, "steps_to_target": curve,
                   "optimal_steps": [3.0] * 3}).to_csv(run / "eval.csv", index=False)
     final = {"env_steps": 200, "episodes": 9, "success_rate": 1.0, "return_mean": 5.0,
@@ -108,7 +110,8 @@ def test_reproduction_table_from_records(records, tmp_path):
     assert dqn.paper_value == 3 and dqn.n_seeds == 5 and dqn.n_failed == 1
     assert dqn.verdict == "reproduced"
     markdown = (root / "tables" / "ur10_tab4_5.md").read_text()
-    assert "| ur10/reach | dqn | steps_to_target | 3 (ur10_thesis Tab. 4-5 (Deep Q-Learning))" in markdown
+    assert ("| ur10/reach | dqn | steps_to_target | 3 (ur10_thesis Tab. 4-5 (Deep Q-Learning))"
+            in markdown)
     assert (root / "leaderboard.csv").exists()
 
 
@@ -131,7 +134,8 @@ def test_a_table_row_takes_the_runs_of_its_own_variant():
     runs = pd.DataFrame({"task": ["t", "t", "t", "u"], "algo": ["a", "a", "a", "a"],
                          "variant": ["", "budget.total_steps=5", "", ""]})
     assert runs_for_row(runs, {"task": "t", "algo": "a"}).index.tolist() == [0, 2]
-    assert runs_for_row(runs, {"task": "t", "algo": "a", "variant": "budget.total_steps=5"}).index.tolist() == [1]
+    row = {"task": "t", "algo": "a", "variant": "budget.total_steps=5"}
+    assert runs_for_row(runs, row).index.tolist() == [1]
     only_variants = runs.assign(variant="budget=smoke")   # e.g. a whole experiment at smoke budget
     assert runs_for_row(only_variants, {"task": "t", "algo": "a"}).index.tolist() == [0, 1, 2]
 
@@ -151,12 +155,16 @@ def _write_whole_body_run(root: Path, algo: str, seed: int, high_returns):
     pd.DataFrame({"env_steps": steps, "updates": steps, "high_return": high_returns,
                   "nav_return": [1.0] * len(steps), "man_return": [2.0] * len(steps)}
                  ).to_csv(run / "train.csv", index=False)
-    final = {"frames": steps[-1], "env_steps": steps[-1], "updates": steps[-1], "episodes": 9, "wall_s": 1.0,
+    final = {"frames": steps[-1], "env_steps": steps[-1], "updates": steps[-1], "episodes": 9,
+             "wall_s": 1.0,
              "return_mean": 1.0, "return_std": 0.0, "success_rate": 0.0, "ep_len_mean": 2000.0,
-             "n_episodes": 5, "final_error": 0.5 + seed, "ee_trajectory_length": 2.0, "reached": 0.0}
-    pd.DataFrame([{**final, "frames": 0, "env_steps": 0, "episodes": 0}, final]).to_csv(run / "eval.csv", index=False)
+             "n_episodes": 5, "final_error": 0.5 + seed, "ee_trajectory_length": 2.0,
+             "reached": 0.0}
+    pd.DataFrame([{**final, "frames": 0, "env_steps": 0, "episodes": 0}, final]).to_csv(
+        run / "eval.csv", index=False)
     (run / "summary.json").write_text(json.dumps(
-        {"status": "completed", "task": "kelo/whole_body", "algo": algo, "seed": seed, "budget": "cpu",
+        {"status": "completed", "task": "kelo/whole_body", "algo": algo, "seed": seed,
+         "budget": "cpu",
          "experiment": "wbm_tab8_9", "final_metric": "final_error", "final_metrics": final,
          "metric_goals": {"final_error": "min"}, "env_steps": steps[-1], "wall_s": 1.0}))
 
@@ -168,16 +176,20 @@ def test_training_rows_average_the_last_tenth_and_tables_split_by_paper_table(tm
     for seed in (0, 1):
         _write_whole_body_run(root, "hrl_pretrained", seed, [0.0] * 18 + [10.0 + seed, 20.0 + seed])
     runs = load_runs(root)
-    spec = {"task": "kelo/whole_body", "algo": "hrl_pretrained", "metric": "high_return", "from": "train"}
+    spec = {"task": "kelo/whole_body", "algo": "hrl_pretrained", "metric": "high_return",
+            "from": "train"}
     assert sorted(table_row_values(runs, spec)) == [15.0, 16.0]
     assert reproduce.main(["experiment=wbm_tab8_9", "--no-run", "--root", str(tmp_path),
                            "--plots", str(tmp_path / "plots")]) == 0
     tables = tmp_path / "tables"
-    whole, viii, ix = (pd.read_csv(tables / f"{name}.csv") for name in ("wbm_tab8_9", "wbm_tab8", "wbm_tab9"))
+    whole, viii, ix = (pd.read_csv(tables / f"{name}.csv")
+                       for name in ("wbm_tab8_9", "wbm_tab8", "wbm_tab9"))
     assert len(viii) + len(ix) == len(whole)
     assert set(viii.metric.str.split(" ").str[0]) == {"high_return", "man_return", "nav_return"}
-    assert "final_error" in set(ix.metric) and "high_return" not in set(ix.metric.str.split(" ").str[0])
+    assert "final_error" in set(ix.metric)
+    assert "high_return" not in set(ix.metric.str.split(" ").str[0])
     high = viii[viii.algo == "HRL-pretrained high level"].iloc[0]
-    assert high.n_seeds == 2 and high.paper_value == pytest.approx(14.3) and high["mean"] == pytest.approx(15.5)
+    assert high.n_seeds == 2 and high.paper_value == pytest.approx(14.3)
+    assert high["mean"] == pytest.approx(15.5)
     assert "(training, last 10%)" in high.metric
     assert (tables / "wbm_tab8.md").read_text().startswith("# wbm_tab8: ours vs paper")

@@ -4,7 +4,8 @@ import pytest
 import torch
 from torchrl.envs.utils import check_env_specs
 
-from tasks.ur10 import dh_forward, grid_world, make
+from tasks.ur10 import make
+from tasks.ur10_model import dh_forward, grid_world
 from tests.conftest import compose_cfg
 
 REACH = compose_cfg("task=ur10/reach").task
@@ -46,8 +47,9 @@ def test_targets_lie_on_the_table_and_are_catchable():
     env = make(REACH, 3)
     for _ in range(10):
         env.reset()
-        assert env.ball[2] == pytest.approx(REACH.geometry.table.top + REACH.geometry.ball_radius)
-        assert env.world.catch_states(env.ball, REACH.reward.catch_radius).any()
+        ball = env.ep.ball
+        assert ball[2] == pytest.approx(REACH.geometry.table.top + REACH.geometry.ball_radius)
+        assert env.world.catch_states(ball, REACH.reward.catch_radius).any()
 
 
 def test_steps_to_set_is_a_shortest_path():
@@ -70,11 +72,11 @@ def test_steps_to_set_is_a_shortest_path():
 
 def _drive_optimally(env, td):
     """Privileged controller: follow the BFS distance field down to the objective."""
-    for _ in range(env.max_steps):
-        target = env.world.catch_states(env._objective(), env.catch_radius)
+    for _ in range(env.horizon):
+        target = env.world.catch_states(env.objective(), env.catch_radius)
         dist = env.world.steps_to_set(target)
         action = min(range(env.world.n_actions),
-                     key=lambda a: dist[env.world.move(env.pose, a)[0]])
+                     key=lambda a: dist[env.world.move(env.ep.pose, a)[0]])
         td["action"] = torch.tensor(action)
         td = env.step(td)
         if td["next", "done"]:
@@ -91,7 +93,7 @@ def test_success_is_reachable_in_the_optimal_number_of_steps(cfg):
         nxt = td["next"]
         assert nxt["success"].item() and nxt["terminated"].item()
         metric = cfg.metrics[0]
-        assert nxt[metric].item() == nxt["optimal_steps"].item() <= env.max_steps
+        assert nxt[metric].item() == nxt["optimal_steps"].item() <= env.horizon
 
 
 def test_random_policy_does_not_succeed():
@@ -105,18 +107,18 @@ def test_random_policy_does_not_succeed():
 def test_reward_follows_eq_4_1():
     env = make(REACH, 0)
     env.reset()
-    catch = np.flatnonzero(env.world.catch_states(env.ball, env.catch_radius))[0]
-    env.last_distance = 0.3
-    env.pose = catch
-    d = env._distance()
-    assert env._reward(d) == pytest.approx(REACH.reward.reach_reward + (0.3 - d) / 0.02 * 0.1 - 0.1)
-    env.stage = 0
-    assert env._reward(1.5) == pytest.approx((0.3 - 1.5) / 0.02 * 0.1 - 0.1 + REACH.reward.far_penalty)
+    catch = np.flatnonzero(env.world.catch_states(env.ep.ball, env.catch_radius))[0]
+    env.ep.last_distance = 0.3
+    env.ep.pose = catch
+    d = env.distance()
+    reach, far = REACH.reward.reach_reward, REACH.reward.far_penalty
+    assert env.reward_at(d) == pytest.approx(reach + (0.3 - d) / 0.02 * 0.1 - 0.1)
+    assert env.reward_at(1.5) == pytest.approx((0.3 - 1.5) / 0.02 * 0.1 - 0.1 + far)
     env.shaping = "inverse_distance"
-    assert env._reward(0.25) == pytest.approx(4.0)
-    assert env._reward(1.5) == REACH.reward.far_penalty
+    assert env.reward_at(0.25) == pytest.approx(4.0)
+    assert env.reward_at(1.5) == far
     env.shaping = "step_penalty"
-    assert env._reward(0.25) == -1.0
+    assert env.reward_at(0.25) == -1.0
 
 
 def test_blocked_move_keeps_the_pose_and_reports_collision():
@@ -127,9 +129,8 @@ def test_blocked_move_keeps_the_pose_and_reports_collision():
         for action in range(world.n_actions):
             _, blocked = world.move(pose, action)
             if blocked:
-                env.pose = pose
                 td = env.reset()
-                env.pose = pose
+                env.ep.pose = pose
                 td["action"] = torch.tensor(action)
                 out = env.step(td)["next"]
                 assert out["collision"].item() and out["state_index"].item() == pose
@@ -144,16 +145,16 @@ def test_continuous_control_moves_by_bounded_deltas_and_refuses_contact():
     env = make(CONTINUOUS, 0)
     check_env_specs(env)
     td = env.reset()
-    q0 = env.q.copy()
+    q0 = env.ep.q.copy()
     td["action"] = torch.tensor([1.0, -1.0, 0.5, 0.0])
     out = env.step(td)["next"]
     if not out["collision"].item():
-        np.testing.assert_allclose(env.q - q0, np.clip(q0 + [0.1, -0.1, 0.05, 0.0], env.q_low,
-                                                       env.q_high) - q0, atol=1e-9)
+        np.testing.assert_allclose(env.ep.q - q0, np.clip(q0 + [0.1, -0.1, 0.05, 0.0], env.q_low,
+                                                          env.q_high) - q0, atol=1e-9)
         held = [CONTINUOUS.held_joints.wrist_2, CONTINUOUS.held_joints.wrist_3]
         expected = np.array([0, 0, CONTINUOUS.geometry.base_height]) + \
-            dh_forward(list(env.q) + held, tool_length=CONTINUOUS.geometry.tool_length)
-        np.testing.assert_allclose(env.ee_now, expected, atol=1e-6)
+            dh_forward(list(env.ep.q) + held, tool_length=CONTINUOUS.geometry.tool_length)
+        np.testing.assert_allclose(env.ep.ee, expected, atol=1e-6)
     # drive the shoulder down into the table: the move that would touch it is refused
     refused = False
     for _ in range(60):
@@ -161,5 +162,5 @@ def test_continuous_control_moves_by_bounded_deltas_and_refuses_contact():
         td["action"] = torch.tensor([0.0, 1.0, 1.0, 0.0])
         out = env.step(td)["next"]
         refused |= out["collision"].item()
-        assert not env.arm.pose(env.q)[1]   # the arm never rests in contact
+        assert not env.arm.pose(env.ep.q)[1]   # the arm never rests in contact
     assert refused

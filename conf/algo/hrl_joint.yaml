@@ -8,7 +8,5 @@ name: hrl_joint
 n_low: 20                    # agent steps an option runs (or until the episode ends)
 reward_weights: {nav: 0.3, man: 0.7}   # the high level's share of each low level's reward
 frames_per_batch: 4000       # env steps between updates of all levels (Table II batch)
-nav_run: null                # hrl_pretrained only
-man_run: null
 high: {minibatch_size: 500}  # 8 minibatches per 4000-step batch (the thesis does not give it)
 low: {minibatch_size: 500}

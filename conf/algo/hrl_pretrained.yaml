@@ -6,3 +6,5 @@ defaults:
 name: hrl_pretrained
 n_low: 1                     # Algorithm 1 chooses at every step
 reward_weights: {nav: 1.0, man: 1.0}   # eq. (12) when navigating, eq. (9) when manipulating
+nav_run: null                # the finished runs whose policies are the frozen low levels
+man_run: null                # (bench/pretrained.py loads them; PRETRAINED in algos/hierarchical.py)

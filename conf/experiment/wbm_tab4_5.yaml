@@ -1,6 +1,6 @@
 # @package _global_
 # Whole-body thesis Tables IV-V: navigation with passive (twist) and active (wheel) control,
-# PPO-tanh, PPO-linear and SAC-tanh, on this suite's open KELO model (tasks/kelo_fr3.py), at a
+# PPO-tanh, PPO-linear and SAC-tanh, on this suite's open KELO model (tasks/kelo_model.py), at a
 # CPU budget. The networks and batch are the thesis's (Table II: 2 x 64, batch 4000). Run with
 #   python -m bench.reproduce experiment=wbm_tab4_5
 defaults:

@@ -18,15 +18,12 @@ and the stage's operator, one-hot: what a CPU learner reads).
 """
 from __future__ import annotations
 
-from types import SimpleNamespace
-
 import mujoco
 import numpy as np
-import torch
-from torchrl.data import Unbounded
 
 from tasks import TaskConfigError
-from tasks.manipulation import ManipulationEnv, Scene
+from tasks.base import integer, vector
+from tasks.manipulation import Scene, SceneTask
 from tasks.psl import plan as plan_module
 from tasks.psl import plans as plan_data
 from tasks.psl.sequencing import Sequencer, Snapshot
@@ -34,7 +31,8 @@ from tasks.render import descends
 
 OPERATORS = plan_module.OPERATORS
 # Episode metrics PSL adds to the task's own (summed over the episode, read at its last step).
-METRICS = ("stages_reached", "stages_completed", "seq_failed", "seq_steps", "learner_steps", "seq_contacts")
+METRICS = ("stages_reached", "stages_completed", "seq_failed", "seq_steps", "learner_steps",
+           "seq_contacts")
 
 
 class StageMonitor:
@@ -83,7 +81,8 @@ class StageMonitor:
         kinematics.sync(self.sequencer.scene.data)
         centres, radii = kinematics.spheres(mask=self.gripper_spheres)
         distance = np.linalg.norm(points[:, None, :] - centres[None], axis=-1) - radii[None]
-        return int((distance.min(axis=1) < float(self.psl["cage_margin"])).sum()) >= int(self.psl["cage_points"])
+        touching = int((distance.min(axis=1) < float(self.psl["cage_margin"])).sum())
+        return touching >= int(self.psl["cage_points"])
 
     def _articulated(self, stage, start, now) -> bool:
         """open / close / turn: how far the part moved about (hinge) or along (slide) its joint,
@@ -101,61 +100,52 @@ class StageMonitor:
         before, after = before - np.dot(before, axis) * axis, after - np.dot(after, axis) * axis
         if min(np.linalg.norm(before), np.linalg.norm(after)) < 1e-3:
             return False
-        angle = np.arccos(np.clip(np.dot(before, after) / np.linalg.norm(before) / np.linalg.norm(after), -1, 1))
+        cosine = np.dot(before, after) / np.linalg.norm(before) / np.linalg.norm(after)
+        angle = np.arccos(np.clip(cosine, -1, 1))
         return bool(angle > float(self.psl["turn_angle"]))
 
 
-class PSLEnv(ManipulationEnv):
+class PSLEnv(SceneTask):
     """A manipulation task's scene behind the Plan and Sequencing modules; the learner acts only
-    inside each stage's region."""
+    inside each stage's region, one control step per learner step."""
 
-    def __init__(self, scene: Scene, cfg: dict, seed: int = 0, evaluation: bool = False):
+    def __init__(self, scene: Scene, cfg: dict, seed: int = 0):
         family, name = cfg["family"], cfg["name"]
         self.plan = make_plan(cfg)
         self.grounding = plan_data.load(family)["tasks"][name]["objects"]
         self.local_state = cfg["obs"] == "local_state"
-        super().__init__(scene, {**cfg, "obs": "state" if self.local_state else cfg["obs"]}, seed=seed,
-                         evaluation=evaluation)
-        self.cfg = cfg
         self.stage_horizon = int(cfg["psl"]["stage_horizon"])
+        self.ee_scale = end_effector_scale(scene)
+        # task.action_repeat is not PSL's: its learner acts once per control step (§D.3.2).
+        super().__init__(scene, cfg, seed=seed, action_repeat=1)
         self.sequencer = Sequencer(scene, cfg, self.grounding)
         self.monitor = StageMonitor(self.sequencer, self.grounding, cfg)
-        specs = {name: Unbounded(shape=(1,), dtype=torch.float32) for name in METRICS}
-        specs.update(stage_index=Unbounded(shape=(1,), dtype=torch.int64),
-                     stage_operator=Unbounded(shape=(1,), dtype=torch.int64),
-                     stage_steps=Unbounded(shape=(1,), dtype=torch.int64),
-                     object_relative=Unbounded(shape=(3,), dtype=torch.float32),
-                     target_relative=Unbounded(shape=(3,), dtype=torch.float32))
-        # Metres (rad) per unit of each end-effector action dimension: how a scripted policy
-        # (algo=saycan) turns a displacement into this suite's action, without knowing the suite.
-        unit = np.eye(3) * 1e-3
-        self.ee_scale = np.array([1e-3 / max(abs(scene.arm_action(e, np.zeros(3), 0.0)[i]), 1e-12)
-                                  for i, e in enumerate(unit)] +
-                                 [1e-3 / max(abs(scene.arm_action(np.zeros(3), e, 0.0)[3 + i]), 1e-12)
-                                  for i, e in enumerate(unit) if len(scene.action_low) > 4])
-        specs["ee_scale"] = Unbounded(shape=self.ee_scale.shape, dtype=torch.float32)
-        specs["controller_lead"] = Unbounded(shape=(3,), dtype=torch.float32)
-        if self.local_state:
-            size = len(scene.proprio()) + 3 + 3 + len(OPERATORS)
-            specs["observation"] = Unbounded(shape=(size,), dtype=torch.float32)
-        for key, spec in specs.items():
-            self.observation_spec[key] = spec
 
     def close(self, *, raise_if_closed: bool = True):
         self.sequencer.cameras.close()
         super().close(raise_if_closed=raise_if_closed)
 
     # --------------------------------------------------------------------------- the episode
-    def _reset(self, tensordict=None, **kwargs):
-        self.scene.reset(int(self.rng.integers(2**31)))
-        if self.sequencer.home_rotation is None:
-            self.sequencer.home_rotation = self.scene.data.site_xmat[self.sequencer.ee_site].reshape(3, 3).copy()
-        self.ep = SimpleNamespace(t=0, success=False, stages_done=0, flags=self.scene.stage_flags(),
-                                  stage=0, stage_t=0, start={}, held=None, gripper=-1.0, ended=False,
-                                  stages_reached=0, stages_completed=0, seq_failed=0, seq_steps=0, seq_contacts=0,
-                                  estimates={})
+    def outputs(self) -> dict:
+        specs = super().outputs()
+        specs.update({name: vector() for name in METRICS})
+        specs.update(stage_index=integer(), stage_operator=integer(), stage_steps=integer(),
+                     object_relative=vector(3), target_relative=vector(3),
+                     ee_scale=vector(len(self.ee_scale)), controller_lead=vector(3))
+        if self.local_state:
+            specs["observation"] = vector(len(self.scene.proprio()) + 3 + 3 + len(OPERATORS))
+        return specs
+
+    def begin(self, case) -> None:
+        super().begin(case)
+        sequencer = self.sequencer
+        if sequencer.home_rotation is None:
+            hand = self.scene.data.site_xmat[sequencer.ee_site]
+            sequencer.home_rotation = hand.reshape(3, 3).copy()
+        vars(self.ep).update(stage=0, stage_t=0, start={}, held=None, gripper=-1.0, ended=False,
+                             stages_reached=0, stages_completed=0, seq_failed=0, seq_steps=0,
+                             seq_contacts=0, estimates={})
         self._enter_stage()
-        return self._observe(reward=None, terminated=False)
 
     def _enter_stage(self) -> None:
         """Run the Sequencing module to the current stage's region (or end the episode)."""
@@ -164,7 +154,7 @@ class PSLEnv(ManipulationEnv):
         ep.seq_steps += outcome["steps"]
         ep.seq_contacts += outcome["contacts"]
         if outcome["steps"]:
-            self._update_progress()
+            self.track_stages()
         self.last_sequencing = outcome
         seen = self.sequencer.snapshot()
         self._estimate(seen)
@@ -175,20 +165,23 @@ class PSLEnv(ManipulationEnv):
         ep.stage_t = 0
         ep.start = self.monitor.begin(stage, seen)
 
-    def _step(self, tensordict):
+    def advance(self, action: np.ndarray) -> float:
+        action = self.clip(action)
+        self.ep.gripper = float(action[-1])
+        self.ep.stage_t += 1
+        return self.scene.step(action)
+
+    def status(self) -> tuple[bool, bool]:
+        """The stage's termination condition, from vision; the next stage's Sequencing when it
+        holds. Terminal once the last stage is done."""
         ep = self.ep
-        action = np.clip(tensordict["action"].numpy().astype(np.float64), self.scene.action_low, self.scene.action_high)
-        ep.gripper = float(action[-1])
-        reward = self.scene.step(action)
-        ep.t += 1
-        ep.stage_t += 1
-        self._update_progress()
+        self.track_stages()
         seen = self.sequencer.snapshot()
         stage = self.plan[min(ep.stage, len(self.plan) - 1)]
         holds = not ep.ended and self.monitor.holds(stage, ep.start, seen, ep.held, ep.gripper)
         # What the stage checks said this step, beside the simulator's own flag (bench.psl_checks).
-        self.stage_check = {"stage": ep.stage, "vision": holds,
-                            "simulator": bool(ep.flags[ep.stage]) if ep.stage < len(ep.flags) else None}
+        simulator = bool(ep.flags[ep.stage]) if ep.stage < len(ep.flags) else None
+        self.stage_check = {"stage": ep.stage, "vision": holds, "simulator": simulator}
         if ep.ended:
             pass   # the Sequencing module failed on the way to this stage
         elif holds:
@@ -204,8 +197,13 @@ class PSLEnv(ManipulationEnv):
             ep.ended = True
         if seen is not None:
             self._estimate(seen)
-        terminated = ep.ended and ep.stage == len(self.plan)
-        return self._observe(reward=reward, terminated=terminated, truncated=ep.ended and not terminated)
+        return ep.success, ep.ended and ep.stage == len(self.plan)
+
+    def truncated(self) -> bool:
+        # Cut short by a stage out of steps or a Sequencing failure, never by the horizon: PSL's
+        # episode is its stages. A failure on the way to the first stage ends the episode at the
+        # learner's first step (a reset is never done).
+        return self.ep.ended and self.ep.t > 0
 
     def _estimate(self, seen: Snapshot) -> None:
         """The stage object's and target's estimated positions relative to the end effector."""
@@ -219,48 +217,68 @@ class PSLEnv(ManipulationEnv):
                         "target": np.zeros(3) if target is None else target - ee,
                         "operator": OPERATORS.index(stage.operator)}
 
-    def _observe(self, reward, terminated: bool, truncated: bool = False):
-        ep = self.ep
-        td = super()._observe(reward=reward, terminated=terminated)
-        td["truncated"] = torch.tensor([truncated])
-        td["done"] = torch.tensor([terminated or truncated])
-        for name in METRICS:
-            td[name] = torch.tensor([float(ep.t if name == "learner_steps" else getattr(ep, name))])
-        estimates = ep.estimates
-        td["stage_index"] = torch.tensor([ep.stage])
-        td["stage_operator"] = torch.tensor([estimates["operator"]])
-        td["stage_steps"] = torch.tensor([ep.stage_t])
-        td["object_relative"] = torch.as_tensor(estimates["object"], dtype=torch.float32)
-        td["target_relative"] = torch.as_tensor(estimates["target"], dtype=torch.float32)
-        td["ee_scale"] = torch.as_tensor(self.ee_scale, dtype=torch.float32)
-        td["controller_lead"] = torch.as_tensor(self.scene.controller_lead(), dtype=torch.float32)
+    def observe(self) -> dict:
+        ep, estimates = self.ep, self.ep.estimates
+        values = super().observe()
+        values.update({name: float(ep.t if name == "learner_steps" else getattr(ep, name))
+                       for name in METRICS})
+        values.update(stage_index=ep.stage, stage_operator=estimates["operator"],
+                      stage_steps=ep.stage_t, object_relative=estimates["object"],
+                      target_relative=estimates["target"], ee_scale=self.ee_scale,
+                      controller_lead=self.scene.controller_lead())
         if self.local_state:
             operator = np.eye(len(OPERATORS))[estimates["operator"]]
-            td["observation"] = torch.as_tensor(np.concatenate([self.scene.proprio(), estimates["object"],
-                                                                estimates["target"], operator]),
-                                                dtype=torch.float32)
-        return td
+            values["observation"] = np.concatenate([self.scene.proprio(), estimates["object"],
+                                                    estimates["target"], operator])
+        return values
+
+    # ---------------------------------------------------------------------------------- resume
+    def sim_state(self) -> dict:
+        # The orientation IK keeps ("gripper down") is the first reset's: a resumed env has none.
+        return {"scene": super().sim_state(), "home_rotation": self.sequencer.home_rotation}
+
+    def restore_sim(self, state: dict) -> None:
+        super().restore_sim(state["scene"])
+        self.sequencer.home_rotation = state["home_rotation"]
+
+
+def end_effector_scale(scene: Scene) -> np.ndarray:
+    """Metres (rad) per unit of each end-effector action dimension: how a scripted policy
+    (algo=saycan) turns a displacement into this suite's action, without knowing the suite."""
+    unit, zero = np.eye(3) * 1e-3, np.zeros(3)
+    position = [1e-3 / max(abs(scene.arm_action(e, zero, 0.0)[i]), 1e-12)
+                for i, e in enumerate(unit)]
+    rotation = [1e-3 / max(abs(scene.arm_action(zero, e, 0.0)[3 + i]), 1e-12)
+                for i, e in enumerate(unit) if len(scene.action_low) > 4]
+    return np.array(position + rotation)
 
 
 def make_plan(cfg: dict) -> list:
     """The task's plan: §G's stages (PSL) or a §E.4 skill plan (SayCan), as (object, operator)
     stages. The plan's seed is fixed, not the run's: every episode and seed follows one plan."""
-    make = plan_module.make_plan if cfg["plan"]["prompt"] == "stages" else plan_module.make_skill_plan
+    stages = cfg["plan"]["prompt"] == "stages"
+    make = plan_module.make_plan if stages else plan_module.make_skill_plan
     return make(cfg["plan"], cfg["family"], cfg["name"], seed=0)
 
 
 def check(cfg: dict) -> None:
     """What `task.method=psl` needs, checked before anything is written."""
     if int(cfg["psl"]["stage_horizon"]) < 1:
-        raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, got {cfg['psl']['stage_horizon']}")
+        raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, "
+                              f"got {cfg['psl']['stage_horizon']}")
+    if int(cfg.get("action_repeat", 1)) != 1:
+        raise TaskConfigError(f"task.method=psl acts one control step per learner action (§D.3.2), "
+                              f"got task.action_repeat={cfg['action_repeat']}; valid: 1")
     if cfg["seq"]["mode"] not in ("teleport", "plan"):
         raise TaskConfigError(f"unknown seq.mode {cfg['seq']['mode']!r}; valid: teleport, plan")
     if cfg["plan"]["prompt"] not in ("stages", "skills"):
-        raise TaskConfigError(f"unknown plan.prompt {cfg['plan']['prompt']!r}; valid: stages, skills")
+        raise TaskConfigError(f"unknown plan.prompt {cfg['plan']['prompt']!r}; "
+                              f"valid: stages, skills")
     plan_module.check(cfg["plan"])
     stages = make_plan(cfg)
     objects = plan_data.load(cfg["family"])["tasks"][cfg["name"]]["objects"]
     for stage in stages:
         if stage.object not in objects:
-            raise TaskConfigError(f"the plan names {stage.object!r}, which task {cfg['family']}/{cfg['name']} "
-                                  f"does not have; valid: {', '.join(objects)}")
+            raise TaskConfigError(f"the plan names {stage.object!r}, which task "
+                                  f"{cfg['family']}/{cfg['name']} does not have; "
+                                  f"valid: {', '.join(objects)}")

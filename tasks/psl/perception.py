@@ -60,7 +60,8 @@ class View:
         depth, segmentation = get(f"depth_{camera}"), get(f"segmentation_{camera}")
         return cls(depth=depth.reshape(depth.shape[-2:]), K=get(f"intrinsics_{camera}"),
                    pose=get(f"camera_pose_{camera}"),
-                   segmentation=None if segmentation is None else segmentation.reshape(segmentation.shape[-2:]),
+                   segmentation=(None if segmentation is None
+                                 else segmentation.reshape(segmentation.shape[-2:])),
                    rgb=get(f"rgb_{camera}"), name=camera)
 
 
@@ -162,7 +163,8 @@ class SimulatorSegmenter(Segmenter):
                  robot_bodies: Sequence[str] = (), parents: Sequence[int] | None = None):
         self.body_names = list(body_names)
         index = {name: i for i, name in enumerate(self.body_names)}
-        missing = [b for bodies in (*grounding.values(), robot_bodies) for b in bodies if b not in index]
+        missing = [b for bodies in (*grounding.values(), robot_bodies) for b in bodies
+                   if b not in index]
         if missing:
             raise KeyError(f"unknown bodies {missing}; valid: {', '.join(self.body_names)}")
 
@@ -204,8 +206,10 @@ class ScenePerception:
     def __init__(self, segmenter: Segmenter, workspace_low, workspace_high, voxel: float = 0.005,
                  neighbours: int = 20, std_ratio: float = 2.0, max_depth: float = 10.0):
         self.segmenter = segmenter
-        self.low, self.high = np.asarray(workspace_low, np.float64), np.asarray(workspace_high, np.float64)
-        self.voxel, self.neighbours, self.std_ratio, self.max_depth = voxel, neighbours, std_ratio, max_depth
+        self.low = np.asarray(workspace_low, np.float64)
+        self.high = np.asarray(workspace_high, np.float64)
+        self.voxel, self.neighbours = voxel, neighbours
+        self.std_ratio, self.max_depth = std_ratio, max_depth
 
     def _process(self, clouds: list[np.ndarray]) -> np.ndarray:
         points = np.concatenate(clouds) if clouds else np.zeros((0, 3))
@@ -213,7 +217,8 @@ class ScenePerception:
         return remove_outliers(points, self.neighbours, self.std_ratio)
 
     def object_points(self, views: Sequence[View], label: str) -> np.ndarray:
-        """(N, 3): per view the cleaned mask of `label` projected, merged, cropped, voxelised, pruned."""
+        """(N, 3): per view the cleaned mask of `label` projected; merged, cropped, voxelised,
+        pruned."""
         clouds = []
         for view in views:
             mask = clean_mask(self.segmenter.masks(view, [label])[label])

@@ -24,7 +24,8 @@ UNDRAWN_GROUP = 4
 
 
 def robot_bodies(model: mujoco.MjModel, arm_joints) -> list[int]:
-    """Every body of the robot's kinematic tree (the root body under the world that holds the arm)."""
+    """Every body of the robot's kinematic tree (the root body under the world that holds the
+    arm)."""
     root = model.jnt_bodyid[model.joint(arm_joints[0]).id]
     while model.body_parentid[root] != 0:
         root = model.body_parentid[root]
@@ -48,7 +49,8 @@ def object_geoms(model: mujoco.MjModel, grounding: dict) -> list[int]:
         geoms = [g for g in geoms if model.geom_bodyid[g] == site.bodyid[0]
                  and np.linalg.norm(model.geom_pos[g] - site.pos) <= float(part["radius"])]
         if not geoms:
-            raise TaskConfigError(f"no geom of {grounding['bodies']} within {part['radius']} m of site {part['site']}")
+            raise TaskConfigError(f"no geom of {grounding['bodies']} within {part['radius']} m "
+                                  f"of site {part['site']}")
     return geoms
 
 
@@ -81,18 +83,23 @@ class Sequencer:
         self.robot_body_ids = robot_bodies(model, scene.arm_joints)
         self.view_model = _robot_drawn_by_collision_geometry(model, self.robot_body_ids)
         self.view_data = mujoco.MjData(self.view_model)
-        self.cameras = render.Cameras(self.view_model, self.view_data, self.cameras_names, int(seq["camera_size"]),
-                                      cfg["render"], depth=True, segmentation=True)
+        self.cameras = render.Cameras(self.view_model, self.view_data, self.cameras_names,
+                                      int(seq["camera_size"]), cfg["render"], depth=True,
+                                      segmentation=True)
         # The segmenter works on geoms, so that a label can be part of a body (a door's handle).
         geoms = [f"geom {g}" for g in range(model.ngeom)]
-        robot_geoms = [geoms[g] for g in np.flatnonzero(np.isin(model.geom_bodyid, self.robot_body_ids))]
-        segmenter = SimulatorSegmenter(geoms, {label: [geoms[g] for g in object_geoms(model, g)]
-                                               for label, g in grounding.items()}, robot_bodies=robot_geoms)
+        on_robot = np.flatnonzero(np.isin(model.geom_bodyid, self.robot_body_ids))
+        labels = {label: [geoms[g] for g in object_geoms(model, g)]
+                  for label, g in grounding.items()}
+        segmenter = SimulatorSegmenter(geoms, labels, robot_bodies=[geoms[g] for g in on_robot])
         low, high = cfg["workspace"]
-        self.perception = ScenePerception(segmenter, np.asarray(low, float), np.asarray(high, float))
+        self.perception = ScenePerception(segmenter, np.asarray(low, float),
+                                          np.asarray(high, float))
         self.ee_site = model.site(scene.ee_site).id
-        self.kinematics = ArmKinematics(model, list(scene.arm_joints), model.site(self.ee_site).name)
-        self.home_rotation = None   # the end effector's orientation at the first reset: "gripper down"
+        self.kinematics = ArmKinematics(model, list(scene.arm_joints),
+                                        model.site(self.ee_site).name)
+        # The end effector's orientation at the first reset: "gripper down".
+        self.home_rotation = None
         robot = np.zeros(model.nbody, bool)
         robot[self.robot_body_ids] = True
         self._robot_geom = robot[model.geom_bodyid]
@@ -101,8 +108,10 @@ class Sequencer:
     def snapshot(self) -> Snapshot:
         """The two views now: the scene's state copied onto the viewing model, then rendered."""
         model, data, view = self.scene.model, self.scene.data, self.view_data
-        view.qpos[:], view.mocap_pos[:], view.mocap_quat[:] = data.qpos, data.mocap_pos, data.mocap_quat
-        # Some suites move fixed bodies at reset (robosuite's target markers): the model's poses too.
+        view.qpos[:], view.mocap_pos[:] = data.qpos, data.mocap_pos
+        view.mocap_quat[:] = data.mocap_quat
+        # Some suites move fixed bodies at reset (robosuite's target markers): the model's poses
+        # too.
         self.view_model.body_pos[:], self.view_model.body_quat[:] = model.body_pos, model.body_quat
         mujoco.mj_kinematics(self.view_model, view)
         mujoco.mj_camlight(self.view_model, view)
@@ -166,8 +175,9 @@ class Sequencer:
             out["reason"] = f"{stage.object!r} not seen"
             return out
         q_start = self.arm_q()
-        checker = PointCloudCollision(_untouched(scene_points, self.kinematics, q_start, self.seq["margin"]),
-                                      margin=self.seq["margin"])
+        margin = self.seq["margin"]
+        checker = PointCloudCollision(_untouched(scene_points, self.kinematics, q_start, margin),
+                                      margin=margin)
 
         def valid(q):
             centres, radii = self.kinematics.spheres(q)
@@ -177,7 +187,8 @@ class Sequencer:
         q_goal = None
         for back_off in self.seq["back_off"]:   # nearest first; farther if that pose collides
             target = self.target_position(stage, seen, held, back_off)
-            q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng, valid=valid)
+            q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng,
+                              valid=valid)
             if q_goal is not None:
                 break
         times["ik_s"] = time.perf_counter() - clock
@@ -185,8 +196,9 @@ class Sequencer:
             out["reason"] = "no collision-free IK solution"
             return out
         clock = time.perf_counter()
-        result = plan_path(self.kinematics, valid, q_start, q_goal, max_checks=int(self.seq["max_checks"]),
-                           planner=self.seq["planner"], seed=int(rng.integers(2**31)))
+        result = plan_path(self.kinematics, valid, q_start, q_goal,
+                           max_checks=int(self.seq["max_checks"]), planner=self.seq["planner"],
+                           seed=int(rng.integers(2**31)))
         times["planning_s"] = time.perf_counter() - clock
         out["checks"], out["plan_status"] = result.checks, result.status
         if result.path is None:
@@ -215,7 +227,8 @@ class Sequencer:
                 error = goal - data.site_xpos[self.ee_site]
                 if np.linalg.norm(error) < float(seq["waypoint_tolerance"]):
                     break
-                rotation = _rotation_error(goal_rotation, data.site_xmat[self.ee_site].reshape(3, 3))
+                hand = data.site_xmat[self.ee_site].reshape(3, 3)
+                rotation = _rotation_error(goal_rotation, hand)
                 self.scene.step(self.scene.arm_action(error, rotation, gripper))
                 steps += 1
                 contacts += self._touching(allowed)

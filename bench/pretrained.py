@@ -1,0 +1,64 @@
+"""Finished runs as frozen policies, for an algorithm that builds on them.
+
+An algo module declares `PRETRAINED = {role: task}` (algos/__init__.py); its config names each run
+it uses as `algo.<role>: <run folder>`. Here the folders are checked before a run (`check`) and
+the policies loaded for it (`load`): each rebuilt by its own algo config for the task it trained
+on, then restored from its checkpoint.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+from omegaconf import OmegaConf
+
+import algos
+import tasks
+from bench.record import CHECKPOINT, RunRecord
+
+
+def roles(algo_cfg) -> dict[str, str]:
+    """The runs this algo config uses: the roles its module declares that its config names."""
+    declared = getattr(algos.module(algo_cfg["name"]), "PRETRAINED", {})
+    return {role: task for role, task in declared.items() if role in algo_cfg}
+
+
+def check(algo_cfg, observation_spec=None, action_spec=None) -> None:
+    """Reject run folders that cannot give a pretrained policy, before anything is written; given
+    the task's spaces, also policies the algorithm cannot use in them (it checks as it builds)."""
+    for role, task in roles(algo_cfg).items():
+        run = algo_cfg.get(role)
+        needs = f"algo.{role} must be the folder of a run on {task} (with config.yaml and a " \
+                f"checkpoint)"
+        if not run or not (Path(run) / "config.yaml").exists() or \
+                not (Path(run) / CHECKPOINT).exists():
+            raise algos.AlgoConfigError(f"{needs}; {run!r} is not")
+        config = OmegaConf.load(Path(run) / "config.yaml")
+        trained_on = f"{config.task.family}/{config.task.name}"
+        if trained_on != task:
+            raise algos.AlgoConfigError(f"{needs}; {run} is {config.algo.name} on {trained_on}")
+    if observation_spec is not None and roles(algo_cfg):
+        with torch.random.fork_rng():   # a trial build: not a draw of the run's random stream
+            algos.build(algo_cfg, observation_spec, action_spec, pretrained=load(algo_cfg))
+
+
+def load(algo_cfg) -> dict:
+    """A builder per run this algo config uses, by role ({} when it uses none): called, it
+    rebuilds the run's policy by its own algo config and restores its checkpoint. The algorithm
+    calls it where it would build that level, so the run's random stream is drawn as if the level
+    were built there (and records made before the policies were loaded here keep their numbers)."""
+    builders = {}
+    for role in roles(algo_cfg):
+        record = RunRecord(Path(algo_cfg[role]))
+        config = OmegaConf.load(record.dir / "config.yaml")
+        env = tasks.make(config.task, seed=0)   # for its spaces
+        spaces = (env.observation_spec, env.action_spec)
+        env.close()
+        state = record.load_checkpoint()["algo"]
+
+        def build(config=config, spaces=spaces, state=state):
+            policy = algos.build(config.algo, *spaces)
+            policy.load_state_dict(state)
+            return policy
+        builders[role] = build
+    return builders
