@@ -3,89 +3,107 @@
 An MLP Q-network, experience replay, a target network and Adam, as the thesis describes: batch 256,
 replay starting once the memory holds 8 x batch transitions (§4.4.8), an MSE loss, and
 epsilon-greedy exploration decayed by a constant factor after every episode.
+
+The network is TorchRL's MLP; the replay is algos/replay.py's, and the update is written out on
+plain tensors instead of TorchRL's DQNLoss / QValueActor / EGreedyModule: on these CPUs their
+TensorDict plumbing cost ~6 ms per update and ~0.6 ms per action around ~2 ms of arithmetic
+(cProfile of a `ur10/reach` run), and the thesis's one update per step makes that the whole run.
 """
 from __future__ import annotations
 
+import copy
+
 import torch
 from tensordict import TensorDictBase
-from tensordict.nn import TensorDictModule, TensorDictSequential
-from torchrl.data import LazyTensorStorage, ReplayBuffer
-from torchrl.modules import MLP, EGreedyModule, QValueActor
-from torchrl.objectives import DQNLoss, HardUpdate, SoftUpdate
+from torchrl.modules import MLP
 
-from algos import Algorithm, discrete_actions, episodes_ended
+from algos import Algorithm, discrete_actions, episodes_ended, polyak
+from algos.replay import TransitionReplay
 
 STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
-               ("next", "done"), ("next", "terminated"))
+               ("next", "terminated"))
 
 
 class DQN(Algorithm):
     def __init__(self, cfg, observation_spec, action_spec):
-        obs_dim, n_actions = observation_spec["observation"].shape[-1], action_spec.space.n
-        q_net = MLP(in_features=obs_dim, out_features=n_actions, num_cells=list(cfg["hidden"]),
-                    activation_class=torch.nn.ReLU)
-        self.actor = QValueActor(TensorDictModule(q_net, in_keys=["observation"],
-                                                  out_keys=["action_value"]), spec=action_spec)
-        self.exploration = EGreedyModule(action_spec, eps_init=cfg["eps_init"],
-                                         eps_end=cfg["eps_min"])
-        self.explore_policy = TensorDictSequential(self.actor, self.exploration)
-
-        self.loss = DQNLoss(self.actor, loss_function="l2", delay_value=True,
-                            double_dqn=bool(cfg["double_dqn"]), action_space=action_spec)
-        self.loss.make_value_estimator(gamma=float(cfg["gamma"]))
-        self.target_update = (
-            HardUpdate(self.loss, value_network_update_interval=cfg["target_update"])
-            if cfg["target_update"] >= 1 else SoftUpdate(self.loss, tau=cfg["target_update"]))
-        self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=cfg["lr"])
-        self.replay = ReplayBuffer(storage=LazyTensorStorage(int(cfg["buffer_size"])),
-                                   batch_size=int(cfg["batch_size"]))
-
+        obs_dim, self.n_actions = observation_spec["observation"].shape[-1], action_spec.space.n
+        self.q_net = MLP(in_features=obs_dim, out_features=self.n_actions,
+                         num_cells=list(cfg["hidden"]), activation_class=torch.nn.ReLU)
+        self.target_net = copy.deepcopy(self.q_net).requires_grad_(False)
+        self.optimizer = torch.optim.Adam(self.q_net.parameters(), lr=float(cfg["lr"]),
+                                          fused=True)
+        self.replay = TransitionReplay(int(cfg["buffer_size"]), int(cfg["batch_size"]),
+                                       STORED_KEYS)
+        self.gamma, self.double_dqn = float(cfg["gamma"]), bool(cfg["double_dqn"])
+        self.target_update, self.grad_clip = float(cfg["target_update"]), float(cfg["grad_clip"])
         self.learning_starts = int(cfg["learning_starts_batches"]) * int(cfg["batch_size"])
-        self.updates_per_step, self.grad_clip = float(cfg["updates_per_step"]), cfg["grad_clip"]
+        self.updates_per_step = float(cfg["updates_per_step"])
         self.eps, self.eps_decay, self.eps_min = cfg["eps_init"], cfg["eps_decay"], cfg["eps_min"]
         self.episodes, self.updates, self._update_credit = 0, 0, 0.0
 
     def act(self, td, explore: bool):
         with torch.no_grad():
-            return self.explore_policy(td) if explore else self.actor(td)
+            action = self.q_net(td["observation"]).argmax(-1)
+        if explore:  # epsilon-greedy: a uniform action with probability eps
+            uniform = torch.rand(action.shape) < self.eps
+            action = torch.where(uniform, torch.randint(self.n_actions, action.shape), action)
+        td["action"] = action
+        return td
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
-        self.replay.extend(batch.reshape(-1).select(*STORED_KEYS))
+        self.replay.extend(batch)
         learning = len(self.replay) >= self.learning_starts
         for _ in range(episodes_ended(batch)):
             self.episodes += 1
             if learning:  # Algorithm 4 updates eps after the replay, i.e. once replay has begun
                 self.eps = max(self.eps_min, self.eps * self.eps_decay)
-        self.exploration.eps.fill_(self.eps)
         metrics = {"epsilon": self.eps}
         if not learning:
             return metrics
         self._update_credit += self.updates_per_step * batch.numel()
         while self._update_credit >= 1:
             self._update_credit -= 1
-            loss = self.loss(self.replay.sample())["loss"]
-            self.optimizer.zero_grad()
-            loss.backward()
-            grad_norm = torch.nn.utils.clip_grad_norm_(self.loss.parameters(), self.grad_clip)
-            self.optimizer.step()
-            self.target_update.step()
+            loss, grad_norm = self.learn(self.replay.sample())
             self.updates += 1
-            metrics.update(loss=float(loss.detach()), grad_norm=float(grad_norm))
+            metrics.update(loss=loss, grad_norm=grad_norm)
         return metrics
 
+    def learn(self, sample) -> tuple[float, float]:
+        """One gradient step on the TD error of a sampled batch; then the target network."""
+        obs, action = sample["observation"], sample["action"]
+        next_obs, reward = sample["next", "observation"], sample["next", "reward"].squeeze(-1)
+        alive = (~sample["next", "terminated"].squeeze(-1)).float()
+        with torch.no_grad():
+            next_q = self.target_net(next_obs)
+            if self.double_dqn:   # the online network picks, the target network values
+                best = self.q_net(next_obs).argmax(-1, keepdim=True)
+                next_value = next_q.gather(-1, best).squeeze(-1)
+            else:
+                next_value = next_q.max(-1).values
+            target = reward + self.gamma * alive * next_value
+        q = self.q_net(obs).gather(-1, action.unsqueeze(-1)).squeeze(-1)
+        loss = torch.nn.functional.mse_loss(q, target)
+        self.optimizer.zero_grad()
+        loss.backward()
+        grad_norm = torch.nn.utils.clip_grad_norm_(self.q_net.parameters(), self.grad_clip)
+        self.optimizer.step()
+        if self.target_update < 1:
+            polyak(self.target_net, self.q_net, self.target_update)
+        elif (self.updates + 1) % int(self.target_update) == 0:
+            self.target_net.load_state_dict(self.q_net.state_dict())
+        return float(loss), float(grad_norm)
+
     def state_dict(self):
-        return {"loss": self.loss.state_dict(), "optimizer": self.optimizer.state_dict(),
-                "replay": self.replay.state_dict(),
-                "target_update": self.target_update.state_dict(),
+        return {"q_net": self.q_net.state_dict(), "target_net": self.target_net.state_dict(),
+                "optimizer": self.optimizer.state_dict(), "replay": self.replay.state_dict(),
                 "counters": (self.eps, self.episodes, self.updates, self._update_credit)}
 
     def load_state_dict(self, state):
-        self.loss.load_state_dict(state["loss"])
+        self.q_net.load_state_dict(state["q_net"])
+        self.target_net.load_state_dict(state["target_net"])
         self.optimizer.load_state_dict(state["optimizer"])
         self.replay.load_state_dict(state["replay"])
-        self.target_update.load_state_dict(state["target_update"])
         self.eps, self.episodes, self.updates, self._update_credit = state["counters"]
-        self.exploration.eps.fill_(self.eps)
 
 
 def incompatibility(observation_spec, action_spec):

@@ -241,7 +241,9 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
                 transition, td = env.step_and_maybe_reset(td)
                 transitions.append(transition)
                 _count_episodes(counters, transition, num_envs, logger, counters.env_steps)
-            batch = torch.stack(transitions, dim=-1)  # [num_envs,] time: time is the last batch dim
+            # [num_envs,] time: time is the last batch dim (one transition: no stack to pay for)
+            batch = (transitions[0].unsqueeze(-1) if len(transitions) == 1
+                     else torch.stack(transitions, dim=-1))
             metrics = algo.update(batch)
             if not all(math.isfinite(v) for v in metrics.values()):
                 raise Diverged(f"non-finite training scalars at step {counters.env_steps}: "

@@ -114,11 +114,19 @@ class Task(EnvBase):
         self.action_spec = self.action_space()
         self.reward_spec = vector()
         self.done_spec = Composite(**{key: flag() for key in DONE_KEYS})
-        # One buffer per dtype, split into per-key views: a tensor per key would cost more than
-        # the rest of a fast task's step.
-        self._groups = {}
+        # Each step fills one numpy buffer per dtype and splits it into per-key views: a tensor
+        # per key (and a TensorDict built from them) would cost more than a fast task's physics.
+        outputs.update(reward=vector(), **{key: flag() for key in DONE_KEYS})
+        groups = {}
         for key, spec in outputs.items():
-            self._groups.setdefault(spec.dtype, []).append((key, tuple(spec.shape)))
+            groups.setdefault(spec.dtype, []).append((key, tuple(spec.shape)))
+        self._layout = []
+        for dtype, keys in groups.items():
+            sizes = [int(np.prod(shape, dtype=np.int64)) for _, shape in keys]
+            bounds = np.cumsum([0, *sizes]).tolist()
+            self._layout.append((torch.empty((), dtype=dtype).numpy().dtype, sum(sizes), sizes,
+                                 [(key, shape, bounds[i], bounds[i + 1])
+                                  for i, (key, shape) in enumerate(keys)]))
         self._set_seed(seed)
 
     # ------------------------------------------------------------------ what subclasses provide
@@ -182,19 +190,20 @@ class Task(EnvBase):
         ep = self.ep
         truncated = not terminated and self.truncated()
         values = self.observe()
-        values.update(success=ep.success, case=ep.case)
+        values.update(success=ep.success, case=ep.case, done=terminated or truncated,
+                      terminated=terminated, truncated=truncated, reward=reward or 0.0)
         if self.trace_columns:
             values["trace"] = self.trace()
         out = {}
-        for dtype, keys in self._groups.items():
-            parts = [np.asarray(values[key]).reshape(-1) for key, _ in keys]
-            flat = torch.from_numpy(np.concatenate(parts)).to(dtype)
-            for (key, shape), view in zip(keys, flat.split([p.size for p in parts])):
-                out[key] = view.view(shape)
-        out.update(zip(DONE_KEYS,
-                       torch.tensor([terminated or truncated, terminated, truncated]).split(1)))
-        if reward is not None:
-            out["reward"] = torch.tensor([reward], dtype=torch.float32)
+        for np_dtype, total, sizes, keys in self._layout:
+            buffer = np.empty(total, np_dtype)
+            for key, shape, start, stop in keys:
+                if key in values:
+                    buffer[start:stop] = np.ravel(values[key])
+            for (key, shape, _, _), piece in zip(keys, torch.from_numpy(buffer).split(sizes)):
+                out[key] = piece.view(shape)
+        if reward is None:   # a reset reports no reward
+            del out["reward"]
         return TensorDict(out, batch_size=[])
 
     # --------------------------------------------------------------------------------- resume

@@ -238,10 +238,16 @@ class TargetSampler:
         geometry = cfg["geometry"]
         self.region = np.array(cfg["target_region"], dtype=np.float64)  # [[x0, x1], [y0, y1]]
         self.height = float(geometry["table"]["top"]) + float(geometry["ball_radius"])
+        # Only tool tips within the catch radius of the ball's height can catch a ball on the
+        # table: the nearest-pose test below needs no others (a few hundred of the ~7000 poses).
+        free_ee = world.ee[~world.collides]
+        self.catching_ee = free_ee[np.abs(free_ee[:, 2] - self.height) < self.radius]
+        if not len(self.catching_ee):
+            raise ValueError("no collision-free grid pose reaches the table top's ball height")
 
     def sample(self, rng: np.random.Generator, n: int, min_separation_from=None, separation=0.0):
         # Rejection sampling: candidates are uniform on the region; only catchable ones are kept.
-        free_ee = self.world.ee[~self.world.collides]
+        free_ee = self.catching_ee
         found = []
         while len(found) < n:
             xy = rng.uniform(self.region[:, 0], self.region[:, 1], size=(64, 2))

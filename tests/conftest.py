@@ -1,19 +1,128 @@
 import gc
+import json
 import os
+import runpy
+import signal
 import subprocess
 import sys
+import tempfile
+import time
+import traceback
 from pathlib import Path
 
 import pytest
+import torch
 from hydra import compose, initialize_config_dir
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+import bench.train  # noqa: F401 - preloaded: every forked CLI run starts with it imported
+import tasks
 from bench.config import CONF_DIR
+
+# Tests share the cores with each other (pytest -n): one thread each, and forked children (below)
+# never inherit a running thread pool.
+torch.set_num_threads(1)
+for family in tasks.FAMILIES:  # the simulators too: what each CLI run would import is paid once
+    tasks.family_module(family)
 
 
 def run_cli(module: str, *args, timeout=600, cwd=ROOT) -> subprocess.CompletedProcess:
+    """`python -m module *args` as a user runs it: its exit code, stdout and stderr. It runs in a
+    fork of this process, which has imported torch, TorchRL, Hydra and every simulator already:
+    a fresh interpreter would spend ~4 s importing them for each of the suite's ~300 runs."""
+    if Path(cwd) != ROOT:
+        return _run_interpreter(module, args, timeout, cwd)
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        pid = os.fork()
+        if pid == 0:   # the child: never returns into pytest
+            code = 1
+            try:
+                os.dup2(out.fileno(), 1)
+                os.dup2(err.fileno(), 2)
+                sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115
+                sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
+                signal.signal(signal.SIGINT, signal.default_int_handler)
+                os.environ["HYDRA_FULL_ERROR"] = "0"
+                sys.argv = [module, *args]
+                runpy.run_module(module, run_name="__main__", alter_sys=True)
+                code = 0
+            except SystemExit as exit_:
+                code = exit_.code if isinstance(exit_.code, int) else (exit_.code is not None)
+                if isinstance(exit_.code, str):
+                    print(exit_.code, file=sys.stderr)
+            except BaseException:  # noqa: BLE001 - what an interpreter prints for an uncaught one
+                traceback.print_exc()
+            finally:
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(code)
+        deadline = time.monotonic() + timeout
+        while True:
+            done, status = os.waitpid(pid, os.WNOHANG)
+            if done:
+                break
+            if time.monotonic() > deadline:
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+                raise subprocess.TimeoutExpired([module, *args], timeout)
+            time.sleep(0.01)
+        out.seek(0)
+        err.seek(0)
+        return subprocess.CompletedProcess([module, *args], os.waitstatus_to_exitcode(status),
+                                           out.read().decode(errors="replace"),
+                                           err.read().decode(errors="replace"))
+
+
+# ------------------------------------------------------------------ tests in forks of their own
+def pytest_configure(config):
+    config.addinivalue_line("markers", "forked: run each test in a fork of the test process, so "
+                                       "that what it leaks dies with the fork")
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_protocol(item, nextitem):
+    """A `forked` test runs (setup, call, teardown) in a child; its reports come back through
+    pytest's own report serialisation (the one pytest-xdist uses). pytest-forked does this too,
+    but its 1.7.5 fails every test under pytest 9."""
+    if item.get_closest_marker("forked") is None:
+        return None
+    from _pytest.runner import runtestprotocol
+    hook = item.config.hook
+    item.ihook.pytest_runtest_logstart(nodeid=item.nodeid, location=item.location)
+    with tempfile.NamedTemporaryFile("w+", suffix=".json") as results:
+        pid = os.fork()
+        if pid == 0:
+            code = 0
+            try:
+                reports = runtestprotocol(item, nextitem=nextitem, log=False)
+                Path(results.name).write_text(json.dumps(
+                    [hook.pytest_report_to_serializable(config=item.config, report=r)
+                     for r in reports]))
+            except BaseException:  # noqa: BLE001 - reported by the parent as a crash
+                traceback.print_exc()
+                code = 1
+            finally:
+                os._exit(code)
+        _, status = os.waitpid(pid, 0)
+        text = Path(results.name).read_text()
+    if text:
+        reports = [hook.pytest_report_from_serializable(config=item.config, data=data)
+                   for data in json.loads(text)]
+    else:   # the child died before it could report (a crash, a kill)
+        from _pytest.reports import TestReport
+        call = pytest.CallInfo.from_call(
+            lambda: pytest.fail(f"the forked test process ended with status {status}",
+                                pytrace=False), "call")
+        reports = [TestReport.from_item_and_call(item, call)]
+    for report in reports:
+        item.ihook.pytest_runtest_logreport(report=report)
+    item.ihook.pytest_runtest_logfinish(nodeid=item.nodeid, location=item.location)
+    return True
+
+
+def _run_interpreter(module, args, timeout, cwd) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(ROOT), "HYDRA_FULL_ERROR": "0"}
     return subprocess.run([sys.executable, "-m", module, *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=timeout, check=False)

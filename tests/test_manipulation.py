@@ -12,6 +12,9 @@ from bench.config import options
 from tasks.render import descends
 from tests.conftest import compose_cfg
 
+# Each test in a fork of its own: the scenes and renderers a test builds are not freed by
+# Python's collector and would pile up in the test process (~0.3 GB per scene).
+pytestmark = pytest.mark.forked
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
 TASKS = [t for t in options("task") if t.split("/")[0] in FAMILIES and not t.endswith("/base")]
 

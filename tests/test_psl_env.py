@@ -11,6 +11,9 @@ import tasks
 from tests.conftest import compose_cfg, run_cli
 from tests.test_psl_plan import endpoint, no_proxy  # noqa: F401  (fixtures: a fake LLM endpoint)
 
+# Each test in a fork of its own: the scenes and renderers a test builds are not freed by
+# Python's collector and would pile up in the test process (~0.3 GB per scene).
+pytestmark = pytest.mark.forked
 PSL = ("task.method=psl", "task.obs=local_state")
 
 

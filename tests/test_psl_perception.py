@@ -16,6 +16,9 @@ from tasks.psl.perception import (
     voxel_downsample,
 )
 
+# Each test in a fork of its own: the scenes and renderers a test builds are not freed by
+# Python's collector and would pile up in the test process (~0.3 GB per scene).
+pytestmark = pytest.mark.forked
 SIZE, FOCAL = 64, 80.0
 K = np.array([[FOCAL, 0, SIZE / 2], [0, FOCAL, SIZE / 2], [0, 0, 1]])
 
