@@ -1,11 +1,15 @@
-# make demo: create .venv, install the pinned stack, train the default job (UR10 reach, DQN,
-#            budget=cpu), print its leaderboard row and write its learning-curve plot.
+# make demo: create .venv, install the pinned stack, train the default job (UR10 reach on the
+#            thesis's protocol, DQN, budget=cpu), print its leaderboard row and write its plot.
 # make test: create .venv, install the pinned stack, lint (ruff), run the test suite (smoke budgets).
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 DEMO_RUNS := results/runs/demo
+# ur10/reach: the held-out variant of the demo (a new target every episode)
+DEMO_TASK ?= ur10/reach_fixed
+# pytest-xdist workers (auto: one per core)
+TEST_JOBS ?= auto
 
 .PHONY: demo test install reproduce leaderboard plots clean
 
@@ -18,13 +22,13 @@ $(STAMP): pyproject.toml
 install: $(STAMP)
 
 demo: $(STAMP)
-	MUJOCO_GL=egl $(PY) -m bench.train
-	$(PY) -m bench.leaderboard --records $(DEMO_RUNS) --out $(DEMO_RUNS)/leaderboard.csv --show ur10/reach/dqn
+	MUJOCO_GL=egl $(PY) -m bench.train task=$(DEMO_TASK)
+	$(PY) -m bench.leaderboard --records $(DEMO_RUNS) --out $(DEMO_RUNS)/leaderboard.csv --show $(DEMO_TASK)/dqn
 	$(PY) -m bench.plots --records $(DEMO_RUNS) --out plots
 
 test: $(STAMP)
 	$(VENV)/bin/ruff check .
-	MUJOCO_GL=egl $(PY) -m pytest
+	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS)
 
 # Regenerate every committed result from the committed records (no training).
 leaderboard: $(STAMP)

@@ -93,8 +93,8 @@ def episodes_ended(batch: TensorDictBase) -> int:
     return int(batch["next", "done"].sum())
 
 
-def polyak(target: torch.nn.Module, online: torch.nn.Module, tau: float) -> None:
+def polyak(target_params: list, online_params: list, tau: float) -> None:
     """target <- (1 - tau) target + tau online, in one fused call over all parameters (TorchRL's
     SoftUpdate walks a TensorDict of them; torch's own EMA helpers use this same foreach op)."""
     with torch.no_grad():
-        torch._foreach_lerp_(list(target.parameters()), list(online.parameters()), tau)
+        torch._foreach_lerp_(target_params, online_params, tau)

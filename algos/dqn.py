@@ -30,8 +30,10 @@ class DQN(Algorithm):
         self.q_net = MLP(in_features=obs_dim, out_features=self.n_actions,
                          num_cells=list(cfg["hidden"]), activation_class=torch.nn.ReLU)
         self.target_net = copy.deepcopy(self.q_net).requires_grad_(False)
-        self.optimizer = torch.optim.Adam(self.q_net.parameters(), lr=float(cfg["lr"]),
-                                          fused=True)
+        # listed once: walking a module for its parameters costs more than a small net's update
+        self.params, self.target_params = (list(self.q_net.parameters()),
+                                           list(self.target_net.parameters()))
+        self.optimizer = torch.optim.Adam(self.params, lr=float(cfg["lr"]), fused=True)
         self.replay = TransitionReplay(int(cfg["buffer_size"]), int(cfg["batch_size"]),
                                        STORED_KEYS)
         self.gamma, self.double_dqn = float(cfg["gamma"]), bool(cfg["double_dqn"])
@@ -85,10 +87,10 @@ class DQN(Algorithm):
         loss = torch.nn.functional.mse_loss(q, target)
         self.optimizer.zero_grad()
         loss.backward()
-        grad_norm = torch.nn.utils.clip_grad_norm_(self.q_net.parameters(), self.grad_clip)
+        grad_norm = torch.nn.utils.clip_grad_norm_(self.params, self.grad_clip)
         self.optimizer.step()
         if self.target_update < 1:
-            polyak(self.target_net, self.q_net, self.target_update)
+            polyak(self.target_params, self.params, self.target_update)
         elif (self.updates + 1) % int(self.target_update) == 0:
             self.target_net.load_state_dict(self.q_net.state_dict())
         return float(loss), float(grad_norm)

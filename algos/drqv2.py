@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import mmap
 import re
 from pathlib import Path
 
@@ -169,6 +170,9 @@ def truncated_normal_sample(mu: torch.Tensor, std: float, clip: float | None) ->
     return action - action.detach() + clamped.detach()
 
 
+RELEASE_EVERY = 1000   # frames written between two releases of the replay's mapped pages
+
+
 class FrameReplay:
     """Frames stored once, in time order; stacks and n-step returns are gathered at sampling.
 
@@ -206,6 +210,14 @@ class FrameReplay:
         self.rewards[row], self.discounts[row], self.starts[row] = (reward, discount,
                                                                     self._episode_start)
         self.size += 1
+        if self.size % RELEASE_EVERY == 0:
+            self._release_frames()
+
+    def _release_frames(self):
+        """Unmap the frame pages this process has touched. The data stays in the file (and the
+        kernel's page cache); only the process's resident set shrinks. Without it, a 750k-frame
+        replay's 16 GB of pages written and sampled would all count against the process."""
+        self.frames._mmap.madvise(mmap.MADV_DONTNEED)
 
     def __len__(self):
         return min(self.size, self.capacity)
@@ -244,10 +256,12 @@ class FrameReplay:
             live = in_reach[:, k]
             reward += live * discount * self.rewards[rows]
             discount = np.where(live, discount * self.gamma * self.discounts[rows], discount)
-        return (torch.from_numpy(self._stack(t)),
-                torch.from_numpy(self.actions[(t + 1) % self.capacity]),
-                torch.from_numpy(reward)[:, None], torch.from_numpy(discount)[:, None],
-                torch.from_numpy(self._stack(last)))
+        batch = (torch.from_numpy(self._stack(t)),
+                 torch.from_numpy(self.actions[(t + 1) % self.capacity]),
+                 torch.from_numpy(reward)[:, None], torch.from_numpy(discount)[:, None],
+                 torch.from_numpy(self._stack(last)))
+        self._release_frames()   # the batch is a copy: the pages it was read from can go
+        return batch
 
     def flush(self):
         for array in (self.frames, self.actions, self.rewards, self.discounts, self.starts):

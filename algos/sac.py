@@ -7,21 +7,22 @@ gradient steps per collected frame (SB3 / CleanRL defaults in conf/algo/sac.yaml
 from __future__ import annotations
 
 import torch
-from tensordict import TensorDictBase
+from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import (
     InteractionType,
     NormalParamExtractor,
     TensorDictModule,
     set_interaction_type,
 )
-from torchrl.data import Bounded, LazyTensorStorage, ReplayBuffer
+from torchrl.data import Bounded
 from torchrl.modules import MLP, ProbabilisticActor, TanhNormal, ValueOperator
 from torchrl.objectives import SACLoss, SoftUpdate
 
 from algos import Algorithm, load_optimizers
+from algos.replay import TransitionReplay
 
-STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
-               ("next", "done"), ("next", "terminated"))
+NEXT_KEYS = ("observation", "reward", "done", "terminated")
+STORED_KEYS = ("observation", "action", *(("next", key) for key in NEXT_KEYS))
 
 
 VECTOR_ENVS = True  # acts on a batch of envs (num_envs > 1); replay flattens it
@@ -55,8 +56,8 @@ class SAC(Algorithm):
                                        lr=cfg["lr"]),
             "alpha": torch.optim.Adam([self.loss.log_alpha], lr=cfg["lr"]),
         }
-        self.replay = ReplayBuffer(storage=LazyTensorStorage(int(cfg["buffer_size"])),
-                                   batch_size=int(cfg["batch_size"]))
+        self.replay = TransitionReplay(int(cfg["buffer_size"]), int(cfg["batch_size"]),
+                                       STORED_KEYS)
         self.action_spec = action_spec
         self.learning_starts = int(cfg["learning_starts"])
         self.updates_per_step = float(cfg["updates_per_step"])
@@ -72,7 +73,7 @@ class SAC(Algorithm):
             return self.actor(td)
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
-        self.replay.extend(batch.reshape(-1).select(*STORED_KEYS))
+        self.replay.extend(batch)
         self.transitions += batch.numel()
         if self.transitions < self.learning_starts:
             return {}
@@ -80,7 +81,11 @@ class SAC(Algorithm):
         metrics = {}
         while self._update_credit >= 1:
             self._update_credit -= 1
-            losses = self.loss(self.replay.sample())
+            sample = self.replay.sample()
+            losses = self.loss(TensorDict(
+                {"observation": sample["observation"], "action": sample["action"],
+                 "next": {key: sample["next", key] for key in NEXT_KEYS}},
+                batch_size=[self.replay.batch_size]))
             for optimizer in self.optimizers.values():
                 optimizer.zero_grad()
             (losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]).backward()

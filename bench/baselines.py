@@ -190,23 +190,92 @@ def manipulation_camera_draws(family: str, cfg: dict, cameras, frames: int,
 
 
 # --- P3: learners ------------------------------------------------------------------------------
+def _sb3(name: str):
+    try:
+        import stable_baselines3
+    except ImportError:
+        print(f"P3 {name}: stable-baselines3 not installed (pip install -e '.[bench]'); row "
+              "skipped", file=sys.stderr)
+        return None
+    return stable_baselines3
+
+
+def _sb3_training(sb3, learning_starts: int):
+    sb3.learn(learning_starts + 1)   # fill its buffer, so the timed part is steady training
+    return lambda n: sb3.learn(n, reset_num_timesteps=False)
+
+
 def sb3_sac(env_id: str, learning_starts: int):
     """(SB3's version, train(n)) for SB3's SAC with the settings ours runs under in P3 (1 update
     per step, batch 256, 256x256 nets), its buffer filled past `learning_starts`; None without
     SB3 (the `bench` extra)."""
-    try:
-        import stable_baselines3
-    except ImportError:
-        print("P3 SAC: stable-baselines3 not installed (pip install -e '.[bench]'); row skipped",
-              file=sys.stderr)
+    stable_baselines3 = _sb3("SAC")
+    if stable_baselines3 is None:
         return None
     import gymnasium
     sb3 = stable_baselines3.SAC("MlpPolicy", gymnasium.make(env_id), batch_size=256,
                                 learning_starts=learning_starts, train_freq=1, gradient_steps=1,
                                 policy_kwargs={"net_arch": [256, 256]}, seed=0, device="cpu",
                                 verbose=0)
-    sb3.learn(learning_starts + 1)   # fill its buffer, so the timed part is steady training
-    return stable_baselines3.__version__, lambda n: sb3.learn(n, reset_num_timesteps=False)
+    return stable_baselines3.__version__, _sb3_training(sb3, learning_starts)
+
+
+def sb3_ppo(env_id: str, cfg):
+    """(SB3's version, train(n)) for SB3's PPO with our PPO's settings `cfg`."""
+    stable_baselines3 = _sb3("PPO")
+    if stable_baselines3 is None:
+        return None
+    import gymnasium
+    sb3 = stable_baselines3.PPO(
+        "MlpPolicy", gymnasium.make(env_id), learning_rate=float(cfg.lr),
+        n_steps=int(cfg.frames_per_batch), batch_size=int(cfg.minibatch_size),
+        n_epochs=int(cfg.epochs), gamma=float(cfg.gamma), gae_lambda=float(cfg.gae_lambda),
+        clip_range=float(cfg.clip_epsilon), ent_coef=float(cfg.entropy_coeff),
+        vf_coef=float(cfg.value_coeff), max_grad_norm=float(cfg.max_grad_norm),
+        policy_kwargs={"net_arch": list(cfg.hidden),
+                       "activation_fn": getattr(torch.nn, cfg.activation)},
+        seed=0, device="cpu", verbose=0)
+    return stable_baselines3.__version__, _sb3_training(sb3, 0)
+
+
+def gymnasium_view(env):
+    """A TorchRL env with one flat observation and one discrete action, as a gymnasium.Env: how
+    SB3 trains on exactly our task."""
+    import gymnasium
+
+    class View(gymnasium.Env):
+        observation_space = gymnasium.spaces.Box(
+            -np.inf, np.inf, env.observation_spec["observation"].shape, np.float32)
+        action_space = gymnasium.spaces.Discrete(int(env.action_spec.space.n))
+
+        def reset(self, *, seed=None, options=None):
+            self.td = env.reset()
+            return self.td["observation"].numpy(), {}
+
+        def step(self, action):
+            self.td["action"] = torch.as_tensor(int(action))
+            out = env.step(self.td)["next"]
+            self.td = out
+            return (out["observation"].numpy(), float(out["reward"]), bool(out["terminated"]),
+                    bool(out["truncated"]), {})
+    return View()
+
+
+def sb3_dqn(env, cfg, learning_starts: int):
+    """(SB3's version, train(n)) for SB3's DQN on `env` (ours, through `gymnasium_view`) with our
+    DQN's settings `cfg`: network, batch, replay, learning starts, Polyak target, gradient clip,
+    one update per step."""
+    stable_baselines3 = _sb3("DQN")
+    if stable_baselines3 is None:
+        return None
+    sb3 = stable_baselines3.DQN(
+        "MlpPolicy", gymnasium_view(env), learning_rate=float(cfg.lr),
+        buffer_size=int(cfg.buffer_size), learning_starts=learning_starts,
+        batch_size=int(cfg.batch_size), tau=float(cfg.target_update), gamma=float(cfg.gamma),
+        train_freq=1, gradient_steps=1, target_update_interval=1,
+        max_grad_norm=float(cfg.grad_clip), policy_kwargs={"net_arch": list(cfg.hidden)},
+        seed=0, device="cpu", verbose=0)
+    return stable_baselines3.__version__, _sb3_training(sb3, learning_starts)
 
 
 def official_random_shift(x: torch.Tensor, pad: int) -> torch.Tensor:

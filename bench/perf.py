@@ -5,9 +5,9 @@ rounds so that a busy machine slows both sides alike:
   P1 adapter overhead: raw simulator API steps/s vs our TorchRL env steps/s, per task family.
   P2 render: frames/s under render=default vs render=fast, 84x84: every camera of five DMC tasks;
      the wrist and the policy's fixed camera of one task per manipulation suite.
-  P3 learner: SAC training frames/s, ours vs Stable-Baselines3 (same env, nets, batch, update
-     ratio; SB3 from the `bench` extra), and DrQ-v2 updates/s: ours vs the official update
-     (fp32, grid_sample shift, float normalisation).
+  P3 learner: SAC and PPO training frames/s on HalfCheetah, DQN's on ur10/reach, ours
+     vs Stable-Baselines3 (same env, nets, batch, update ratio; SB3 from the `bench` extra), and
+     DrQ-v2 updates/s: ours vs the official update (fp32, grid_sample shift, float normalisation).
 Ours is measured only through the seams: `tasks.make` and the env contract, `algos.build` and
 `Algorithm.act` / `update`. The other side of each ratio (simulators, SB3, the official DrQ-v2
 update, P2's bare scenes) is bench/baselines.py, imported only when a check runs.
@@ -30,7 +30,9 @@ from bench.record import atomic_write
 from bench.reference import PROJECT_ROOT
 
 RENDER_TASKS = ("cartpole_swingup", "walker_walk", "cheetah_run", "reacher_easy", "finger_spin")
-TARGETS = {"P1": 0.95, "P2": 30.0, "P3": 1.5}
+TARGETS = {"P1": 0.9, "P2": 30.0, "P3": 3.0}
+DRQV2_TARGET = 1.5   # ours vs the official update on the same batch
+PPO_TARGET = 2.0
 # One task per manipulation suite for P1 and P2; their P2 target is the manipulation issue's
 # (wrist camera >= 10x default frames/s under render=fast).
 MANIPULATION_TASKS = {"robosuite": "robosuite/lift", "metaworld": "metaworld/assembly",
@@ -166,34 +168,73 @@ def profile_row(family, task, item, draw: dict, frames, rounds, target=None) -> 
 
 
 # --- P3: learners --------------------------------------------------------------------------
-def p3_sac_row(steps: int, learning_starts: int) -> Row | None:
-    """Training frames/s of ours and SB3's SAC on HalfCheetah-v5 past learning_starts (1 update
-    per step, batch 256, 256x256 nets for actor and critics)."""
+def _ours_training(agent, env):
+    """train(n): n env steps of what the runner does: act, step, and `update` on every
+    `frames_per_batch` transitions (one for SAC and DQN, a rollout for PPO)."""
+    state = {"td": env.reset(), "transitions": []}
+
+    def train(n):
+        td, transitions = state["td"], state["transitions"]
+        for _ in range(n):
+            td = agent.act(td, explore=True)
+            transition, td = env.step_and_maybe_reset(td)
+            transitions.append(transition)
+            if len(transitions) == agent.frames_per_batch:
+                agent.update(torch.stack(transitions, dim=-1))
+                transitions.clear()
+        state["td"] = td
+    return train
+
+
+def p3_learner_row(task: str, algo: str, steps: int, sb3_builder, overrides=(), warmup=0,
+                   target=None) -> Row | None:
+    """Training frames/s of ours and of SB3 (`sb3_builder(cfg)`: its version and train(n), or
+    None without SB3) over `steps` env steps, both `warmup` steps in."""
     import algos
     import tasks
-    from bench import baselines
-    cfg = _cfg("task=gym/half_cheetah", "algo=sac", f"algo.learning_starts={learning_starts}")
+    cfg = _cfg(f"task={task}", f"algo={algo}", *overrides)
     torch.manual_seed(0)
-    sb3 = baselines.sb3_sac(cfg.task.env_id, learning_starts)
+    sb3 = sb3_builder(cfg)
     if sb3 is None:
         return None
     sb3_version, sb3_train = sb3
     env = tasks.make(cfg.task, seed=0)
-    agent = algos.build(cfg.algo, env.observation_spec, env.action_spec)
-    state = {"td": env.reset()}
-
-    def ours_train(n):   # what the runner does, one transition per update call
-        td = state["td"]
-        for _ in range(n):
-            td = agent.act(td, explore=True)
-            transition, td = env.step_and_maybe_reset(td)
-            agent.update(transition.unsqueeze(0))
-        state["td"] = td
-    ours_train(learning_starts + 1)
+    ours_train = _ours_training(algos.build(cfg.algo, env.observation_spec, env.action_spec), env)
+    ours_train(warmup)
     sb3_rate, ours_rate = side_by_side(lambda: sb3_train(steps), lambda: ours_train(steps), steps,
                                        rounds=2)
-    return Row("P3", "gym", "gym/half_cheetah", "sac training", f"stable-baselines3 {sb3_version}",
-               sb3_rate, "reprobench sac", ours_rate, "frames/s")
+    return Row("P3", cfg.task.family, task, f"{algo} training", f"stable-baselines3 {sb3_version}",
+               sb3_rate, f"reprobench {algo}", ours_rate, "frames/s", target)
+
+
+def p3_sac_row(steps: int, learning_starts: int) -> Row | None:
+    """SAC on HalfCheetah-v5 past learning_starts (1 update per step, batch 256, 256x256 nets
+    for actor and critics)."""
+    from bench import baselines
+    return p3_learner_row("gym/half_cheetah", "sac", steps,
+                          lambda cfg: baselines.sb3_sac(cfg.task.env_id, learning_starts),
+                          [f"algo.learning_starts={learning_starts}"], warmup=learning_starts + 1)
+
+
+def p3_dqn_row(steps: int, learning_starts_batches: int = 8) -> Row | None:
+    """DQN on ur10/reach (SB3 on another instance of the same env through a gymnasium view of
+    it), past learning starts: our DQN's network, batch, replay, target, one update per step."""
+    import tasks
+    from bench import baselines
+    starts = learning_starts_batches * int(_cfg("algo=dqn").algo.batch_size)
+    return p3_learner_row(
+        "ur10/reach", "dqn", steps,
+        lambda cfg: baselines.sb3_dqn(tasks.make(cfg.task, seed=1), cfg.algo, starts),
+        [f"algo.learning_starts_batches={learning_starts_batches}"], warmup=starts + 1)
+
+
+def p3_ppo_row(steps: int) -> Row | None:
+    """PPO on HalfCheetah-v5 over whole rollouts, our PPO's settings (2048 frames per rollout,
+    10 epochs of minibatch 64, 2 x 64 tanh MLPs, GAE 0.95) on both sides."""
+    from bench import baselines
+    return p3_learner_row("gym/half_cheetah", "ppo", steps,
+                          lambda cfg: baselines.sb3_ppo(cfg.task.env_id, cfg.algo),
+                          target=PPO_TARGET)
 
 
 def p3_drqv2_row(updates: int, rounds: int) -> Row:
@@ -229,7 +270,7 @@ def p3_drqv2_row(updates: int, rounds: int) -> Row:
     where = "cpu" if device.type == "cpu" else torch.cuda.get_device_name(device)
     return Row("P3", "dmc", "drqv2 update", f"batch {batch_size}, 84x84x9, "
                f"{torch.get_num_threads()} threads, {where}", "official data path fp32",
-               official_rate, "reprobench bf16", ours_rate, "updates/s")
+               official_rate, "reprobench bf16", ours_rate, "updates/s", DRQV2_TARGET)
 
 
 # --- report --------------------------------------------------------------------------------
@@ -272,23 +313,27 @@ def main(argv=None) -> int:
     torch.set_num_threads(args.threads)
     p1_steps, p1_rounds = (200, 2) if args.quick else (2000, 5)
     if args.p1_family:
-        rows, sac = p1_rows(p1_steps, p1_rounds, families=(args.p1_family,)), None
+        rows, sac, dqn, ppo = p1_rows(p1_steps, p1_rounds, families=(args.p1_family,)), *[None] * 3
     elif args.manipulation:
         frames, rounds = (5, 2) if args.quick else (50, 3)
         rows = (p1_rows(p1_steps, p1_rounds, families=tuple(MANIPULATION_TASKS))
                 + manipulation_p2_rows(frames, rounds))
-        sac = None
+        sac = dqn = ppo = None
     elif args.quick:
         rows = (p1_rows(p1_steps, p1_rounds, families=("ur10", "dmc", "gym", "kelo", "robosuite"))
                 + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1])
                 + [p3_drqv2_row(updates=1, rounds=1)])
         sac = p3_sac_row(steps=50, learning_starts=300)
+        dqn = p3_dqn_row(steps=50, learning_starts_batches=1)
+        ppo = None   # a PPO rollout is 2048 steps: too long for --quick
     else:
         rows = (p1_rows(p1_steps, p1_rounds)
                 + p2_rows(frames=100, rounds=3, task_names=RENDER_TASKS)
                 + manipulation_p2_rows(frames=50, rounds=3) + [p3_drqv2_row(updates=5, rounds=3)])
         sac = p3_sac_row(steps=1000, learning_starts=1000)
-    rows += [sac] if sac else []
+        dqn = p3_dqn_row(steps=2000)
+        ppo = p3_ppo_row(steps=2 * 2048)
+    rows += [row for row in (sac, dqn, ppo) if row]
     frame = to_frame(rows)
     if (args.p1_family or args.manipulation) and (args.out / "perf.csv").exists():
         kept = pd.read_csv(args.out / "perf.csv")

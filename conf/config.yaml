@@ -1,7 +1,8 @@
 # python -m bench.train [task=<family>/<name>] [algo=<name>] [budget=smoke|cpu|paper] [seed=N]
-# With no overrides: the demo job (UR10 reach, DQN, budget=cpu).
+# With no overrides: the demo job, the UR10 thesis's own protocol for Tab. 4-5 (DQN reaching one
+# fixed target, budget=cpu); `task=ur10/reach` is the held-out variant (a new target per episode).
 defaults:
-  - task: ur10/reach
+  - task: ur10/reach_fixed
   - algo: dqn
   - budget: cpu
   - logger: csv

@@ -16,6 +16,10 @@ from hydra import compose, initialize_config_dir
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+# Mesa's software renderer (llvmpipe, under MUJOCO_GL=egl) rasterises on worker threads; a fork of
+# a process that has rendered has none, and its first render waits for them forever. Rendering on
+# the calling thread keeps every fork below able to render (the images are the same).
+os.environ.setdefault("LP_NUM_THREADS", "0")
 
 import bench.train  # noqa: F401 - preloaded: every forked CLI run starts with it imported
 import tasks

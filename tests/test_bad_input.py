@@ -12,8 +12,9 @@ CASES = {
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
-    "task.obs=pixels": "task ur10/reach has no obs mode 'pixels'; valid: state",
-    "task.control=joystick": "task ur10/reach has no control 'joystick'; valid: grid, continuous",
+    "task.obs=pixels": "task ur10/reach_fixed has no obs mode 'pixels'; valid: state",
+    "task.control=joystick":
+        "task ur10/reach_fixed has no control 'joystick'; valid: grid, continuous",
     "task=dmc/cartpole_swingup task.obs=wrist":
         "task dmc/cartpole_swingup has no obs mode 'wrist'; valid: state, fixed",
     "task=dmc/cartpole_swingup task.obs=fixed task.camera_id=7":
