@@ -93,7 +93,7 @@ class DQN(Algorithm):
             polyak(self.target_params, self.params, self.target_update)
         elif (self.updates + 1) % int(self.target_update) == 0:
             self.target_net.load_state_dict(self.q_net.state_dict())
-        return float(loss), float(grad_norm)
+        return float(loss.detach()), float(grad_norm)
 
     def state_dict(self):
         return {"q_net": self.q_net.state_dict(), "target_net": self.target_net.state_dict(),
