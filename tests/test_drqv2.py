@@ -117,3 +117,14 @@ def test_a_saturated_actor_still_gets_gradients_under_bf16_autocast():
     assert mu.dtype == torch.float32 and (mu < 1.0).all()
     mu.sum().backward()
     assert actor.policy[-1].bias.grad.abs().item() > 0
+
+
+def test_replay_rss_measures_and_cleans_up(tmp_path):
+    from tests.conftest import run_cli
+    result = run_cli("bench.replay_rss", "--transitions", "3000", "--dir", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert result.stdout.startswith("3000 transitions: fill ") and "peak RSS" in result.stdout
+    assert not list(tmp_path.iterdir())   # the replay it wrote is gone
+    bad = run_cli("bench.replay_rss", "--transitions", "5")
+    assert bad.returncode == 2
+    assert bad.stderr.strip() == "error: --transitions must be >= 1000, got 5"
