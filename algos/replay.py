@@ -8,13 +8,13 @@ are a few tensor copies. (DrQ-v2's pixel replay is its own, on disk: algos/drqv2
 from __future__ import annotations
 
 import torch
-from tensordict import TensorDictBase
+from tensordict import TensorDict, TensorDictBase
 
 
 class TransitionReplay:
     """A ring buffer of `capacity` transitions holding `keys` of a runner batch (nested keys as
     tuples, e.g. ("next", "observation")). `sample` draws uniformly with replacement from the
-    global torch generator (seeded by the runner) and returns {key: tensor}."""
+    global torch generator (seeded by the runner) and returns a TensorDict of those keys."""
 
     def __init__(self, capacity: int, batch_size: int, keys):
         self.capacity, self.batch_size, self.keys = int(capacity), int(batch_size), tuple(keys)
@@ -38,9 +38,12 @@ class TransitionReplay:
         self.cursor = (self.cursor + n) % self.capacity
         self.size = min(self.size + n, self.capacity)
 
-    def sample(self, batch_size: int | None = None) -> dict:
+    def sample(self, batch_size: int | None = None) -> TensorDict:
         index = torch.randint(self.size, (batch_size or self.batch_size,))
-        return {key: tensor[index] for key, tensor in self.storage.items()}
+        batch = TensorDict(batch_size=index.shape)
+        for key, tensor in self.storage.items():
+            batch.set(key, tensor[index])
+        return batch
 
     def state_dict(self) -> dict:
         # only the filled part: a checkpoint of a fresh 1M-transition buffer stays small

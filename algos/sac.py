@@ -7,7 +7,7 @@ gradient steps per collected frame (SB3 / CleanRL defaults in conf/algo/sac.yaml
 from __future__ import annotations
 
 import torch
-from tensordict import TensorDict, TensorDictBase
+from tensordict import TensorDictBase
 from tensordict.nn import (
     InteractionType,
     NormalParamExtractor,
@@ -21,8 +21,8 @@ from torchrl.objectives import SACLoss, SoftUpdate
 from algos import Algorithm, load_optimizers
 from algos.replay import TransitionReplay
 
-NEXT_KEYS = ("observation", "reward", "done", "terminated")
-STORED_KEYS = ("observation", "action", *(("next", key) for key in NEXT_KEYS))
+STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
+               ("next", "done"), ("next", "terminated"))
 
 
 VECTOR_ENVS = True  # acts on a batch of envs (num_envs > 1); replay flattens it
@@ -81,11 +81,7 @@ class SAC(Algorithm):
         metrics = {}
         while self._update_credit >= 1:
             self._update_credit -= 1
-            sample = self.replay.sample()
-            losses = self.loss(TensorDict(
-                {"observation": sample["observation"], "action": sample["action"],
-                 "next": {key: sample["next", key] for key in NEXT_KEYS}},
-                batch_size=[self.replay.batch_size]))
+            losses = self.loss(self.replay.sample())
             for optimizer in self.optimizers.values():
                 optimizer.zero_grad()
             (losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]).backward()

@@ -124,7 +124,7 @@ class Task(EnvBase):
         for dtype, keys in groups.items():
             sizes = [int(np.prod(shape, dtype=np.int64)) for _, shape in keys]
             bounds = np.cumsum([0, *sizes]).tolist()
-            self._layout.append((torch.empty((), dtype=dtype).numpy().dtype, sum(sizes), sizes,
+            self._layout.append((torch.empty((), dtype=dtype).numpy().dtype, sizes,
                                  [(key, shape, bounds[i], bounds[i + 1])
                                   for i, (key, shape) in enumerate(keys)]))
         self._set_seed(seed)
@@ -195,11 +195,10 @@ class Task(EnvBase):
         if self.trace_columns:
             values["trace"] = self.trace()
         out = {}
-        for np_dtype, total, sizes, keys in self._layout:
-            buffer = np.empty(total, np_dtype)
-            for key, shape, start, stop in keys:
-                if key in values:
-                    buffer[start:stop] = np.ravel(values[key])
+        for np_dtype, sizes, keys in self._layout:
+            buffer = np.empty(sum(sizes), np_dtype)
+            for key, _, start, stop in keys:   # observe() gives every output
+                buffer[start:stop] = np.ravel(values[key])
             for (key, shape, _, _), piece in zip(keys, torch.from_numpy(buffer).split(sizes)):
                 out[key] = piece.view(shape)
         if reward is None:   # a reset reports no reward
