@@ -68,9 +68,10 @@ def restore_rng_states(states: dict) -> None:
 def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = None) -> dict:
     """Mean over `n_episodes` deterministic-policy episodes; the task's metrics (`info.metrics`)
     are read at each episode's last step. Re-seeding first makes every evaluation see the same
-    episodes. Tasks whose evaluation cycles through named cases (`info.cases`, e.g. the thesis's
-    test goals) also get each metric per case, as `<metric>@<case>`. Tasks with a per-step
-    `trace` (`info.trace_columns`) append one row per kept step to `traces` when it is given."""
+    episodes. Metrics named in `info.arrival_metrics` average over the successful episodes only
+    (NaN when none succeeded). Tasks whose evaluation cycles through named cases (`info.cases`,
+    e.g. the thesis's test goals) also get each metric per case, as `<metric>@<case>`. Tasks with
+    a per-step `trace` (`info.trace_columns`) append one row per kept step to `traces` if given."""
     env.set_seed(seed)
     names, metric_keys = info.cases, info.metrics
     episodes = []
@@ -98,7 +99,13 @@ def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = 
                                **{k: round(v, 3) for k, v in zip(info.trace_columns, values)}})
         episodes.append(episode)
     keys = ["return_mean", "success_rate", "ep_len_mean", *metric_keys]
-    mean = {key: float(np.mean([e[key] for e in episodes])) for key in keys}
+
+    def average(of_episodes, key):
+        if key in info.arrival_metrics:  # over the episodes that arrived; none arrived: no value
+            of_episodes = [e for e in of_episodes if e["success_rate"] == 1.0]
+        return float(np.mean([e[key] for e in of_episodes])) if of_episodes else float("nan")
+
+    mean = {key: average(episodes, key) for key in keys}
     row = {"return_mean": mean.pop("return_mean"),
            "return_std": float(np.std([e["return_mean"] for e in episodes])),
            "success_rate": mean.pop("success_rate"), "ep_len_mean": mean.pop("ep_len_mean"),
@@ -106,7 +113,7 @@ def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = 
     for index, name in enumerate(names if len(names) > 1 else []):
         of_case = [e for e in episodes if e["case"] == index]
         for key in keys if of_case else []:
-            row[f"{key}@{name}"] = float(np.mean([e[key] for e in of_case]))
+            row[f"{key}@{name}"] = average(of_case, key)
     return row
 
 
@@ -271,7 +278,8 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
     final = record.eval_rows[-1] if record.eval_rows else {}
     summary = dict(status=status, **identity, final_metric=info.final_metric,
                    final_metrics={k: v for k, v in final.items() if k not in ("wall_s",)},
-                   metric_goals=dict(info.metric_goals), env_steps=counters.env_steps,
+                   metric_goals=dict(info.metric_goals),
+                   arrival_metrics=list(info.arrival_metrics), env_steps=counters.env_steps,
                    frames=counters.env_steps * info.action_repeat, episodes=counters.episodes,
                    updates=counters.updates, wall_s=round(counters.wall_s, 3))
     record.flush_tables()

@@ -20,6 +20,8 @@ metrics: [peak_deviation, time_to_goal, trajectory_length, final_distance]
 metric_goals: {return_mean: max, success_rate: max, peak_deviation: min, time_to_goal: min,
                trajectory_length: min, final_distance: min}
 final_metric: return_mean
+# Table V's time, path length and peak deviation are those of the runs that reached the goal
+arrival_metrics: [peak_deviation, time_to_goal, trajectory_length]
 # Env (agent) steps. The thesis's PPO-tanh needed 12M (Table IV); PPO-tanh here reaches every goal
 # by ~50k (kelo_probe runs), so `cpu` gives 100k, far under the issue's 2.4M ceiling.
 budgets:
