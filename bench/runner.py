@@ -46,6 +46,8 @@ class Counters:
     next_train_log: int = 0
     episode_return: float | list = 0.0   # per env when num_envs > 1
     episode_length: int | list = 0
+    ended_return: float = 0.0            # summed returns of the episodes ended since the last
+    ended_episodes: int = 0              # train.csv row: its `episode_return` is their mean
 
 
 def seed_everything(seed: int) -> None:
@@ -144,22 +146,26 @@ def _count_episodes(counters: Counters, transition, num_envs: int, logger, env_s
     """Per-env running return and length; an ended episode is logged and counted."""
     rewards = transition["next", "reward"].reshape(num_envs, -1).sum(-1).tolist()
     dones = transition["next", "done"].reshape(num_envs, -1).any(-1).tolist()
+
+    def ended(episode_return: float, episode_length: int) -> None:
+        logger.log("train", {"episode_return": episode_return,
+                             "episode_length": episode_length}, env_steps)
+        counters.episodes += 1
+        counters.ended_return += episode_return
+        counters.ended_episodes += 1
+
     if num_envs == 1:
         counters.episode_return += rewards[0]
         counters.episode_length += 1
         if dones[0]:
-            logger.log("train", {"episode_return": counters.episode_return,
-                                 "episode_length": counters.episode_length}, env_steps)
-            counters.episodes += 1
+            ended(counters.episode_return, counters.episode_length)
             counters.episode_return, counters.episode_length = 0.0, 0
         return
     for i, (reward, done) in enumerate(zip(rewards, dones)):
         counters.episode_return[i] += reward
         counters.episode_length[i] += 1
         if done:
-            logger.log("train", {"episode_return": counters.episode_return[i],
-                                 "episode_length": counters.episode_length[i]}, env_steps)
-            counters.episodes += 1
+            ended(counters.episode_return[i], counters.episode_length[i])
             counters.episode_return[i], counters.episode_length[i] = 0.0, 0
 
 
@@ -260,8 +266,12 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
             counters.wall_s = time.perf_counter() - started
             bar.update(len(transitions) * num_envs)
             if counters.env_steps >= counters.next_train_log:
+                # the training return a paper's "average return" is (its protocol, not ours)
+                episode_return = (counters.ended_return / counters.ended_episodes
+                                  if counters.ended_episodes else float("nan"))
+                counters.ended_return, counters.ended_episodes = 0.0, 0
                 row = {"env_steps": counters.env_steps, "updates": counters.updates,
-                       "episodes": counters.episodes,
+                       "episodes": counters.episodes, "episode_return": episode_return,
                        "fps": round(counters.env_steps / max(counters.wall_s, 1e-9), 1), **metrics}
                 record.train_rows.append(row)
                 logger.log("train", row, counters.env_steps)
