@@ -70,10 +70,11 @@ def restore_rng_states(states: dict) -> None:
 def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = None) -> dict:
     """Mean over `n_episodes` deterministic-policy episodes; the task's metrics (`info.metrics`)
     are read at each episode's last step. Re-seeding first makes every evaluation see the same
-    episodes. Metrics named in `info.arrival_metrics` average over the successful episodes only
-    (NaN when none succeeded). Tasks whose evaluation cycles through named cases (`info.cases`,
-    e.g. the thesis's test goals) also get each metric per case, as `<metric>@<case>`. Tasks with
-    a per-step `trace` (`info.trace_columns`) append one row per kept step to `traces` if given."""
+    episodes. Metrics named in `info.arrival_metrics` average over the episodes that arrived only
+    (`info.arrived_if` is 1; NaN when none did). Tasks whose evaluation cycles through named
+    cases (`info.cases`, e.g. the thesis's test goals) also get each metric per case, as
+    `<metric>@<case>`. Tasks with a per-step `trace` (`info.trace_columns`) append one row per
+    kept step to `traces` if given."""
     env.set_seed(seed)
     names, metric_keys = info.cases, info.metrics
     episodes = []
@@ -104,7 +105,7 @@ def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = 
 
     def average(of_episodes, key):
         if key in info.arrival_metrics:  # over the episodes that arrived; none arrived: no value
-            of_episodes = [e for e in of_episodes if e["success_rate"] == 1.0]
+            of_episodes = [e for e in of_episodes if e[info.arrived_if] == 1.0]
         return float(np.mean([e[key] for e in of_episodes])) if of_episodes else float("nan")
 
     mean = {key: average(episodes, key) for key in keys}
@@ -289,7 +290,8 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
     summary = dict(status=status, **identity, final_metric=info.final_metric,
                    final_metrics={k: v for k, v in final.items() if k not in ("wall_s",)},
                    metric_goals=dict(info.metric_goals),
-                   arrival_metrics=list(info.arrival_metrics), env_steps=counters.env_steps,
+                   arrival_metrics=list(info.arrival_metrics), arrived_if=info.arrived_if,
+                   env_steps=counters.env_steps,
                    frames=counters.env_steps * info.action_repeat, episodes=counters.episodes,
                    updates=counters.updates, wall_s=round(counters.wall_s, 3))
     record.flush_tables()

@@ -36,8 +36,9 @@ class TaskInfo:
     metrics: tuple[str, ...]                # per-step keys whose value at episode end is a metric
     metric_goals: dict = field(default_factory=dict)   # metric -> "max" | "min"
     # metrics that only mean something for an episode that arrived (time to goal, path length):
-    # averaged over the successful episodes only, NaN when none succeeded
+    # averaged over the episodes whose `arrived_if` metric is 1 only, NaN when none did
     arrival_metrics: tuple[str, ...] = ()
+    arrived_if: str = "success_rate"
     final_metric: str = "return_mean"
     obs_modes: tuple[str, ...] = ("state",)
     action_repeat: int = 1                  # simulator control steps per agent step
@@ -52,6 +53,7 @@ def default_info(cfg: dict, obs_modes, **declared) -> TaskInfo:
     fields = {"name": f"{cfg['family']}/{cfg['name']}", "metrics": tuple(cfg.get("metrics") or ()),
                   "metric_goals": dict(cfg.get("metric_goals") or {}),
                   "arrival_metrics": tuple(cfg.get("arrival_metrics") or ()),
+                  "arrived_if": str(cfg.get("arrived_if", "success_rate")),
                   "final_metric": str(cfg.get("final_metric", "return_mean")),
                   "obs_modes": tuple(obs_modes),
                   "action_repeat": int(cfg.get("action_repeat", 1)),

@@ -20,8 +20,9 @@ metrics: [reached, final_error, ee_trajectory_length, collision]
 metric_goals: {return_mean: max, success_rate: max, reached: max, final_error: min,
                ee_trajectory_length: min, collision: min}
 final_metric: final_error
-# Table IX's path length is that of the runs that reached the target
+# Table IX's path length is that of the episodes that reached the target (within 0.035 m)
 arrival_metrics: [ee_trajectory_length]
+arrived_if: reached
 budgets:
   smoke: {total_steps: 300, eval_every: 150, eval_episodes: 1, train_log_every: 100}
   cpu: {total_steps: 200000, eval_every: 50000, eval_episodes: 5, train_log_every: 4000}
