@@ -1,7 +1,8 @@
 """python -m bench.leaderboard [--records DIR ...] [--out CSV]
 
-One row per task / algo / metric over the run records under DIR (default results/records): IQM and
-mean with 95% bootstrap CIs, n seeds, failed runs, and the paper value it stands beside.
+One row per experiment / task / algo / variant / metric over the run records under DIR (default
+results/records): IQM and mean with 95% bootstrap CIs, n seeds, failed runs, arrival, budget, and
+the paper value it stands beside with the verdict of `bench.stats.verdict`.
 """
 from __future__ import annotations
 
@@ -14,56 +15,58 @@ import pandas as pd
 from bench.record import atomic_write
 from bench.reference import (
     PROJECT_ROOT,
+    TABLE_COLUMNS,
+    compare,
+    experiment_tables,
     load_paper_table,
-    paper_refs,
-    paper_spread,
-    paper_value,
-    verdict,
 )
-from bench.stats import COUNTER_KEYS, estimate, load_runs
+from bench.stats import COUNTER_KEYS, load_runs, runs_for_row
 
-COLUMNS = ["task", "algo", "variant", "metric", "goal", "n_seeds", "iqm", "mean", "ci_low",
-           "ci_high", "mean_ci_low", "mean_ci_high", "env_steps", "episodes", "wall_s",
-           "paper_value", "paper_source", "verdict", "n_failed", "experiment"]
+COLUMNS = ["experiment", *TABLE_COLUMNS, "episodes", "wall_s"]
 
 
 def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
-    refs, table, rows = paper_refs(), load_paper_table(), []
-    # Runs pool only with runs of the same config: a variant (e.g. algo.lr=1e-4) is its own row.
-    for (task, algo, variant), group in runs.groupby(["task", "algo", "variant"], sort=True):
-        done = group[group.status == "completed"]
-        n_failed = int(group.status.isin(["failed", "diverged"]).sum())
-        if done.empty:
-            rows.append({"task": task, "algo": algo, "variant": variant, "metric": "", "n_seeds": 0,
-                         "n_failed": n_failed,
-                         "verdict": "no_completed_runs"})
-            continue
-        finals = pd.DataFrame(list(done.final_metrics))
-        goals = done.metric_goals.iloc[0]
-        metrics = [m for m in finals.columns if m not in COUNTER_KEYS and m != "wall_s"]
-        for metric in metrics:
-            values = finals[metric].dropna().to_numpy()
-            if not len(values):  # e.g. success_rate of a task without a success notion
-                continue
-            est = estimate(values)
-            goal = goals.get(metric, "max")
-            ref = refs.get((task, algo, metric)) if not variant else None
-            value, source = paper_value(ref, table)
-            rows.append({
-                "task": task, "algo": algo, "variant": variant, "metric": metric, "goal": goal,
-                "n_seeds": est.n,
-                "iqm": est.iqm, "mean": est.mean, "ci_low": est.iqm_ci[0], "ci_high": est.iqm_ci[1],
-                "mean_ci_low": est.mean_ci[0], "mean_ci_high": est.mean_ci[1],
-                "env_steps": int(done.env_steps.mean()),
-                "episodes": float(finals["episodes"].mean()),
-                "wall_s": float(done.wall_s.mean()), "paper_value": value, "paper_source": source,
-                "verdict": verdict(goal, value, est.iqm_ci, paper_spread(ref, table)),
-                "n_failed": n_failed,
-                "experiment": ",".join(sorted(set(done.experiment.dropna()))),
-            })
+    """Every row of every experiment's `table:` (the one mapping of paper values to our rows,
+    variants and training-window rows included), then every other final metric of each
+    experiment x task x algo x variant, without a reference. Runs pool only within their
+    experiment and config: a variant (e.g. algo.lr=1e-4) is its own row, and two experiments
+    that ran the same config are two rows, not one with doubled seeds."""
+    paper_table, tables, rows = load_paper_table(), experiment_tables(), []
+    runs = runs.assign(experiment=runs.experiment.fillna(""))
+    for experiment, ran in runs.groupby("experiment", sort=True):
+        covered = set()
+        for spec in tables.get(experiment, []):
+            rows.append({"experiment": experiment, **compare(ran, spec, paper_table)})
+            for variant in runs_for_row(ran, spec).variant.unique():
+                covered.add((spec["task"], spec["algo"], variant, spec["metric"]))
+        for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"], sort=True):
+            done = group[group.status == "completed"]
+            finals = pd.DataFrame(list(done.final_metrics))
+            metrics = [m for m in finals.columns if m not in COUNTER_KEYS and m != "wall_s"]
+            for metric in metrics or [group.final_metric.iloc[0]]:
+                if (task, algo, variant, metric) in covered:
+                    continue
+                spec = {"task": task, "algo": algo, "variant": variant, "metric": metric}
+                row = compare(group, spec, paper_table)
+                if row["n_seeds"] == 0 and done.empty:
+                    row.update(verdict="not_run", note="no completed run")
+                elif row["n_seeds"] == 0:
+                    continue   # e.g. success_rate of a task without a success notion
+                rows.append({"experiment": experiment, **row})
     board = pd.DataFrame(rows, columns=COLUMNS)
-    for column in ("iqm", "mean", "ci_low", "ci_high", "mean_ci_low", "mean_ci_high", "wall_s"):
+    for experiment, ran in runs.groupby("experiment"):   # totals per config, for every row of it
+        for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"]):
+            done = group[group.status == "completed"]
+            at = ((board.experiment == experiment) & (board.task == task) & (board.algo == algo)
+                  & (board.variant == variant))
+            if len(done):
+                board.loc[at, "episodes"] = float(pd.DataFrame(list(done.final_metrics))
+                                                  .get("episodes", pd.Series([0])).mean())
+                board.loc[at, "wall_s"] = float(done.wall_s.mean())
+    for column in ("iqm", "mean", "ci_low", "ci_high", "mean_ci_low", "mean_ci_high", "arrival",
+                   "paper_low", "paper_high", "wall_s"):
         board[column] = board[column].astype(float).round(4)
+    board["budget_fraction"] = board.budget_fraction.astype(float).map(lambda f: float(f"{f:.3g}"))
     return board
 
 
@@ -90,7 +93,8 @@ def main(argv=None) -> int:
     if args.show is not None:
         shown = board if not args.show else board[(board.task + "/" + board.algo).isin(args.show)]
         with pd.option_context("display.width", 200, "display.max_columns", 30):
-            brief = shown.drop(columns=["mean_ci_low", "mean_ci_high", "experiment"])
+            brief = shown[["task", "algo", "variant", "metric", "n_seeds", "iqm", "ci_low",
+                           "ci_high", "paper_value", "budget_fraction", "verdict"]]
             print(brief.to_string(index=False))
     print(f"leaderboard: {len(board)} rows from {len(runs)} runs -> {args.out}")
     return 0

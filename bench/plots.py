@@ -16,19 +16,12 @@ from matplotlib.figure import Figure  # not pyplot: no backend or global figure 
 from bench.record import TRAJECTORIES
 from bench.reference import (
     PROJECT_ROOT,
+    compare,
     experiment_tables,
     load_paper_table,
     official_curve,
-    paper_value,
 )
-from bench.stats import (
-    curve_estimates,
-    estimate,
-    load_curves,
-    load_runs,
-    runs_for_row,
-    table_row_values,
-)
+from bench.stats import curve_estimates, load_curves, load_runs
 
 
 def _slug(text: str) -> str:
@@ -101,26 +94,26 @@ def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     for experiment, rows in experiment_tables().items():
         ran = runs[runs.experiment == experiment]
         panels: dict[str, list] = {}
-        for row in rows:
-            values = table_row_values(runs_for_row(ran, row), row)
-            if not values:
+        for spec in rows:
+            row = compare(ran, spec, paper_table)
+            if not row["n_seeds"]:
                 continue
-            paper, _ = paper_value(row.get("paper"), paper_table)
-            at = f" @ {row['frame']}" if "frame" in row else ""
-            metric, _, case = row["metric"].partition("@")
-            label = (f"{row['task']}\n{row.get('label', row['algo'])}"
-                     + (f"\n{case}" if case else ""))
-            panels.setdefault(metric + at, []).append((label, estimate(values), paper))
+            at = f" @ {spec['frame']}" if "frame" in spec else ""
+            metric, _, case = spec["metric"].partition("@")
+            label = (f"{spec['task']}\n{row['label']}" + (f"\n{case}" if case else "")
+                     + f"\nn={row['n_seeds']}")
+            panels.setdefault(metric + at, []).append((label, row))
         if not panels:
             continue
         width = max(len(bars) for bars in panels.values())
         fig = Figure(figsize=(max(5, 1.6 * width), 3.6 * len(panels)))
         axes = fig.subplots(len(panels), 1, squeeze=False)
         for ax, (metric, bars) in zip(axes[:, 0], panels.items()):
-            for i, (label, est, paper) in enumerate(bars):
-                ax.bar(i, est.iqm, color="tab:blue", alpha=0.8,
+            for i, (label, row) in enumerate(bars):
+                iqm, paper = row["iqm"], row["paper_value"]
+                ax.bar(i, iqm, color="tab:blue", alpha=0.8,
                        label="ours (IQM, 95% CI)" if i == 0 else None)
-                ax.errorbar(i, est.iqm, yerr=[[est.iqm - est.iqm_ci[0]], [est.iqm_ci[1] - est.iqm]],
+                ax.errorbar(i, iqm, yerr=[[iqm - row["ci_low"]], [row["ci_high"] - iqm]],
                             color="k", capsize=4)
                 if paper is not None:
                     first = "paper" not in ax.get_legend_handles_labels()[1]

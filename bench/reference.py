@@ -3,15 +3,19 @@
 Values come from results/reference/paper_tables.csv (shipped with the project) and, for DrQ-v2 on
 DMC, from the official per-seed learning curves in results/reference/drqv2_curves/; the pairing of
 a paper row with our (task, algo, metric) is declared once, in the `table:` of each experiment
-config. A curve reference (`paper: {source: drqv2_curves, task: <dmc task>, frame: N}`) stands
-for the official seeds at N frames: their mean, and their min-max spread for the verdict.
+config, and `compare` turns one such row into what every table, the leaderboard and the plots
+show. A curve reference (`paper: {source: drqv2_curves, task: <dmc task>, frame: N}`) stands for
+the official seeds at N frames: their mean, with the 95% CI of that mean as its interval.
 """
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import pandas as pd
 from omegaconf import OmegaConf
 
 from bench.config import CONF_DIR
+from bench.stats import arrival, estimate, runs_for_row, table_row_values, verdict
 
 PROJECT_ROOT = CONF_DIR.parent
 REFERENCE_TABLE = PROJECT_ROOT / "results" / "reference" / "paper_tables.csv"
@@ -55,14 +59,6 @@ def paper_table_of(row: dict) -> str | None:
     return (row.get("paper") or {}).get("table") or row.get("in_table")
 
 
-def paper_refs() -> dict[tuple[str, str, str], dict]:
-    """References by (task, algo, metric), for the leaderboard; rows of a variant are left out
-    (the leaderboard sets no variant against a paper value)."""
-    return {(row["task"], row["algo"], row["metric"]): row["paper"]
-            for rows in experiment_tables().values() for row in rows
-            if row.get("paper") and not row.get("variant")}
-
-
 def official_curve(dmc_task: str) -> pd.DataFrame | None:
     """The official DrQ-v2 runs of one DMC task (`cartpole_balance`): seed, frame,
     episode_reward."""
@@ -80,55 +76,91 @@ def curve_at(ref: dict) -> pd.Series:
     return at
 
 
-def paper_spread(ref: dict | None,
-                 table: pd.DataFrame | None = None) -> tuple[float, float] | None:
-    """The range a reference stands for: min and max over the official seeds for curve
-    references, value ± pm for a table row that prints one; None otherwise."""
+def load_paper_table() -> pd.DataFrame:
+    return pd.read_csv(REFERENCE_TABLE)
+
+
+@dataclass(frozen=True)
+class Reference:
+    value: float
+    source: str
+    interval: tuple[float, float] | None   # the CI of the official seeds' mean, a printed +-
+    interval_kind: str                     # how the interval reads in a table
+    frames: int | None                     # the paper's budget in simulator steps, if it says
+    protocol: str                          # "final evaluation" | "training average" | ...
+
+
+def reference(ref: dict | None, table: pd.DataFrame) -> Reference | None:
     if not ref:
         return None
     if ref.get("source") == "drqv2_curves":
-        at = curve_at(ref)
-        return float(at.min()), float(at.max())
-    row = _table_row(ref, load_paper_table() if table is None else table)
-    pm = float(row.pm) if pd.notna(row.pm) else 0.0
-    return (float(row.value) - pm, float(row.value) + pm) if pm > 0 else None
-
-
-def _table_row(ref: dict, table: pd.DataFrame) -> pd.Series:
+        at, frame = curve_at(ref), int(ref["frame"])
+        # the reference is the mean of the official seeds: its interval is that mean's CI,
+        # not the seeds' min-max (one lucky or unlucky seed would widen it)
+        return Reference(float(at.mean()), f"DrQ-v2 official, {len(at)} seeds at {frame} frames",
+                         estimate(at.to_numpy()).mean_ci, f"95% CI of the mean of {len(at)} seeds",
+                         frame, f"evaluation at {frame} frames")
     match = table[(table.source == ref["source"]) & (table.table.astype(str) == str(ref["table"]))
                   & (table.method == ref["method"]) & (table.task == ref["task"])
                   & (table.metric == ref["metric"])]
     if match.empty:
         raise KeyError(f"no paper value for {ref} in {REFERENCE_TABLE}")
-    return match.iloc[0]
+    row = match.iloc[0]
+    pm = float(row.pm) if pd.notna(row.pm) else 0.0
+    return Reference(float(row.value), f"{ref['source']} Tab. {ref['table']} ({ref['method']})",
+                     (float(row.value) - pm, float(row.value) + pm) if pm > 0 else None,
+                     "± as printed", int(row.env_steps) if pd.notna(row.env_steps) else None,
+                     str(row.protocol))
 
 
-def paper_value(ref: dict | None, table: pd.DataFrame) -> tuple[float | None, str]:
-    if not ref:
-        return None, ""
-    if ref.get("source") == "drqv2_curves":
-        at = curve_at(ref)
-        return float(at.mean()), f"DrQ-v2 official, {len(at)} seeds at {int(ref['frame'])} frames"
-    source = f"{ref['source']} Tab. {ref['table']} ({ref['method']})"
-    return float(_table_row(ref, table).value), source
+def our_protocol(spec: dict) -> str:
+    if spec.get("from") == "train":
+        return "training average"
+    return f"evaluation at {int(spec['frame'])} frames" if "frame" in spec else "final evaluation"
 
 
-def load_paper_table() -> pd.DataFrame:
-    return pd.read_csv(REFERENCE_TABLE)
+# the columns of a compared row: every table file and the leaderboard
+TABLE_COLUMNS = ["task", "algo", "label", "variant", "metric", "protocol", "goal", "n_seeds",
+                 "n_failed", "arrival", "iqm", "ci_low", "ci_high", "mean", "mean_ci_low",
+                 "mean_ci_high", "env_steps", "frames", "paper_value", "paper_low", "paper_high",
+                 "paper_interval", "paper_source", "paper_protocol", "paper_frames",
+                 "budget_fraction", "verdict", "note"]
 
 
-def verdict(goal: str, paper: float | None, ci: tuple[float, float],
-            spread: tuple[float, float] | None = None) -> str:
-    """`reproduced` if the paper value lies in our 95% CI (or, for a reference with a spread,
-    seeds' min-max or a printed ±, if our CI overlaps it), else `better` or `worse` than it."""
-    if paper is None:
-        return "no_reference"
-    low, high = ci
-    if spread is not None:
-        if low <= spread[1] and high >= spread[0]:
-            return "reproduced"
-        return "better" if (low > spread[1]) == (goal == "max") else "worse"
-    if low <= paper <= high:
-        return "reproduced"
-    ours_above = low > paper
-    return "better" if ours_above == (goal == "max") else "worse"
+def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
+    """One row of a `table:` (its task, algo, metric and paper reference) over the runs of its
+    experiment: ours (IQM, 95% CI, mean, n seeds, arrival, budget), the paper's, the verdict.
+    Every table file, the leaderboard and the bars in the plots are made of these rows."""
+    mine = runs_for_row(runs, spec)
+    values = table_row_values(mine, spec)
+    ref = reference(spec.get("paper"), table)
+    protocol = our_protocol(spec)
+    # a declared mismatch (`comparable: false`, with a `note`) or two different protocols
+    comparable = spec.get("comparable", True) and (ref is None or ref.protocol == protocol)
+    ran = mine[mine.status.isin(["completed", "interrupted"])]
+    frames = int(ran.frames.mean()) if len(ran) else None
+    base_metric = spec["metric"].split("@")[0]   # `time_to_goal@g5_0` has time_to_goal's goal
+    goal = mine.metric_goals.iloc[0].get(base_metric, "max") if len(mine) else "max"
+    est = estimate(values) if values else None
+    row = {"task": spec["task"], "algo": spec["algo"], "label": spec.get("label", spec["algo"]),
+           "variant": spec.get("variant", ""), "metric": spec["metric"], "protocol": protocol,
+           "goal": goal, "n_seeds": len(values),
+           "n_failed": int(mine.status.isin(["failed", "diverged"]).sum()),
+           "arrival": arrival(mine, spec),
+           "iqm": est.iqm if est else None, "mean": est.mean if est else None,
+           "ci_low": est.iqm_ci[0] if est else None, "ci_high": est.iqm_ci[1] if est else None,
+           "mean_ci_low": est.mean_ci[0] if est else None,
+           "mean_ci_high": est.mean_ci[1] if est else None,
+           "env_steps": int(ran.env_steps.mean()) if len(ran) else None, "frames": frames,
+           "paper_value": ref.value if ref else None,
+           "paper_low": ref.interval[0] if ref and ref.interval else None,
+           "paper_high": ref.interval[1] if ref and ref.interval else None,
+           "paper_interval": ref.interval_kind if ref and ref.interval else "",
+           "paper_source": ref.source if ref else "",
+           "paper_protocol": ref.protocol if ref else "",
+           "paper_frames": ref.frames if ref else None,
+           "budget_fraction": (frames / ref.frames if ref and ref.frames and frames else None),
+           "verdict": verdict(goal, ref.value if ref else None, est.iqm_ci if est else None,
+                              len(values), ref.interval if ref else None, comparable),
+           "note": spec.get("note", "")}
+    return row

@@ -4,7 +4,8 @@ Runs the sweep an experiment config declares (through bench.train, so resume and
 work as for any sweep), keeps the small record files of every run under
 <root>/records/<name>/<task>/<algo>/seed_<n>/, and writes <root>/tables/<name>.{csv,md} (paper
 value, ours as IQM with 95% CI over n seeds, verdict), one file per paper table where the
-experiment lists them (`table_files`), the leaderboard and the plots.
+experiment lists them (`table_files`), the leaderboard and the plots. Rows and verdicts come
+from `bench.reference.compare`, the same rows the leaderboard holds.
 Extra overrides go to the sweep, e.g. `hydra/launcher=local` to use both cores, or `budget=smoke`.
 """
 from __future__ import annotations
@@ -21,16 +22,15 @@ from bench import leaderboard, plots
 from bench.record import RECORD_FILES, atomic_write
 from bench.reference import (
     PROJECT_ROOT,
+    TABLE_COLUMNS,
+    compare,
     experiment_sweeps,
     experiment_table_files,
     experiment_tables,
     load_paper_table,
-    paper_spread,
     paper_table_of,
-    paper_value,
-    verdict,
 )
-from bench.stats import estimate, load_runs, runs_for_row, table_row_values
+from bench.stats import load_runs
 
 
 def collect_records(runs_dir: Path, records_dir: Path) -> int:
@@ -48,56 +48,55 @@ def collect_records(runs_dir: Path, records_dir: Path) -> int:
 
 
 def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
-    paper_table, rows = load_paper_table(), []
-    for spec in experiment_tables()[name]:
-        mine = runs_for_row(runs, spec)
-        finals = table_row_values(mine, spec)
-        paper, source = paper_value(spec.get("paper"), paper_table)
-        spread = paper_spread(spec.get("paper"), paper_table)
-        metric = spec["metric"] + (f" @ {int(spec['frame'])} frames" if "frame" in spec else "") + \
-            (" (training, last 10%)" if spec.get("from") == "train" else "")
-        row = {"task": spec["task"], "algo": spec.get("label", spec["algo"]), "metric": metric,
-               "paper_value": paper, "paper_low": spread[0] if spread else None,
-               "paper_high": spread[1] if spread else None, "paper_source": source,
-               "n_seeds": len(finals),
-               "n_failed": int(mine.status.isin(["failed", "diverged"]).sum())}
-        if finals:
-            est = estimate(finals)
-            # a per-case metric (`time_to_goal@g5_0`) has the goal of its metric
-            goal = mine.metric_goals.iloc[0].get(spec["metric"].split("@")[0], "max")
-            row.update(iqm=round(est.iqm, 3), ci_low=round(est.iqm_ci[0], 3),
-                       ci_high=round(est.iqm_ci[1], 3), mean=round(est.mean, 3),
-                       env_steps=int(mine[mine.status.isin(["completed", "interrupted"])]
-                                     .env_steps.mean()),
-                       verdict=verdict(goal, paper, est.iqm_ci, spread))
-        rows.append(row)
-    return pd.DataFrame(rows, columns=["task", "algo", "metric", "paper_value", "paper_low",
-                                       "paper_high", "paper_source",
-                                       "iqm", "ci_low", "ci_high", "mean", "n_seeds", "n_failed",
-                                       "env_steps", "verdict"])
+    paper_table = load_paper_table()
+    rows = [compare(runs, spec, paper_table) for spec in experiment_tables()[name]]
+    return pd.DataFrame(rows, columns=TABLE_COLUMNS)
+
+
+LEGEND = ("Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable's method), and the "
+          "mean. Verdicts (`bench.stats.verdict`): `reproduced` with n >= 3 seeds and the paper "
+          "value inside our CI (for a reference with an interval, our CI overlapping it); "
+          "`better`/`worse` with n >= 3 and our CI clear of it on one side; `indicative` with "
+          "n < 3 (shown, not a verdict); `not_comparable` where the protocols differ; `not_run` "
+          "where no run has the value. Arrival: the fraction of evaluation episodes that reached "
+          "the goal, for metrics counted over those episodes only. Env steps: simulator steps "
+          "(agent steps x action repeat), ours / the paper's, and the fraction of the paper's "
+          "budget we spent.")
+
+
+def _number(value, digits: int = 2) -> str:
+    return "" if value is None or pd.isna(value) else f"{value:.{digits}f}"
+
+
+def _steps(value) -> str:
+    if value is None or pd.isna(value):
+        return "–"   # not run, or the paper does not say
+    value = float(value)
+    return (f"{value / 1e6:g}M" if value >= 1e6 else f"{value / 1e3:g}k" if value >= 1e3
+            else f"{value:g}")
 
 
 def to_markdown(table: pd.DataFrame, name: str) -> str:
-    lines = [f"# {name}: ours vs paper", "",
-             ("Ours: IQM over seeds with its 95% stratified-bootstrap CI (rliable), final "
-              "evaluation of each run. Verdict: `reproduced` if the paper value lies in our CI, "
-              "or where the reference has a spread (the official DrQ-v2 seeds' range, a printed ±) "
-              "if our CI overlaps it."), "",
-             ("| task | algo | metric | paper | ours IQM [95% CI] | mean | n | failed | env steps "
-              "| verdict |"),
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [f"# {name}: ours vs paper", "", LEGEND, "",
+             ("| task | algo | metric | protocol (ours / paper) | paper | ours IQM [95% CI] "
+              "| mean | n | failed | arrival | env steps (ours / paper = fraction) | verdict |"),
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in table.itertuples():
         paper = "" if pd.isna(r.paper_value) else f"{r.paper_value:g} ({r.paper_source})"
         if not pd.isna(r.paper_low):
-            paper = (f"{r.paper_value:.0f}, seeds {r.paper_low:.0f}-{r.paper_high:.0f} "
-                     f"({r.paper_source})" if "seeds" in r.paper_source else
-                     f"{r.paper_value:g} ± {r.paper_value - r.paper_low:g} ({r.paper_source})")
+            paper = (f"{r.paper_value:g} ± {r.paper_value - r.paper_low:g} ({r.paper_source})"
+                     if r.paper_interval.startswith("±") else
+                     f"{r.paper_value:.1f} [{r.paper_low:.1f}, {r.paper_high:.1f}] "
+                     f"({r.paper_source}; {r.paper_interval})")
         ours = "" if pd.isna(r.iqm) else f"{r.iqm:.2f} [{r.ci_low:.2f}, {r.ci_high:.2f}]"
-        mean = "" if pd.isna(r.mean) else f"{r.mean:.2f}"
-        steps = "" if pd.isna(r.env_steps) else f"{int(r.env_steps)}"
-        verdict_text = "" if pd.isna(r.verdict) else r.verdict
-        lines.append(f"| {r.task} | {r.algo} | {r.metric} | {paper} | {ours} | {mean} "
-                     f"| {r.n_seeds} | {r.n_failed} | {steps} | {verdict_text} |")
+        protocol = r.protocol if not r.paper_protocol or r.paper_protocol == r.protocol \
+            else f"{r.protocol} / {r.paper_protocol}"
+        budget = (f"{_steps(r.frames)} / {_steps(r.paper_frames)}"
+                  + ("" if pd.isna(r.budget_fraction) else f" = {r.budget_fraction:.2g}"))
+        verdict_text = r.verdict + (f" ({r.note})" if isinstance(r.note, str) and r.note else "")
+        lines.append(f"| {r.task} | {r.label} | {r.metric} | {protocol} | {paper} | {ours} "
+                     f"| {_number(r.mean)} | {r.n_seeds} | {r.n_failed} | {_number(r.arrival)} "
+                     f"| {budget} | {verdict_text} |")
     return "\n".join(lines) + "\n"
 
 

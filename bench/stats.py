@@ -29,30 +29,20 @@ class Estimate:
 def estimate(scores, reps: int = BOOTSTRAP_REPS, seed: int = BOOTSTRAP_SEED) -> Estimate:
     """IQM and mean of one task x algorithm over runs, each with its 95% bootstrap CI.
 
-    With one task the stratified bootstrap resamples runs; rliable takes (runs x tasks) matrices.
-    """
-    # rliable is imported here: it pulls in arch, statsmodels and scipy.stats (about a second),
-    # which importing bench.stats for load_runs alone need not pay.
-    from rliable import library as rly
-    from rliable import metrics as rly_metrics
+    rliable's stratified bootstrap of one task, vectorised: rliable (through arch) evaluates each
+    of the `reps` resamples in a Python loop, ~0.5 s per estimate, and a leaderboard has
+    hundreds. The resampling indices are the ones rliable draws (`np.random.choice(n, (n, 1))`
+    per resample from NumPy's legacy RNG seeded with `seed`, here all at once), the aggregates its
+    `aggregate_iqm` (25% trimmed mean) and `aggregate_mean`, the interval its percentile one:
+    the same numbers (tests/test_stats_and_outputs.py checks them against rliable)."""
+    from scipy.stats import trim_mean
 
-    scores = np.asarray(scores, dtype=np.float64).reshape(-1, 1)
-
-    def aggregates(x):
-        return np.array([rly_metrics.aggregate_iqm(x), rly_metrics.aggregate_mean(x)])
-
-    # rliable draws its resampling indices from NumPy's global RNG
-    # (StratifiedBootstrap.update_indices calls np.random.choice; its random_state argument does
-    # not reach them), so the global RNG is seeded here and put back afterwards.
-    saved = np.random.get_state()
-    np.random.seed(seed)
-    try:
-        point, interval = rly.get_interval_estimates({"runs": scores}, aggregates, reps=reps)
-    finally:
-        np.random.set_state(saved)
-    (iqm, mean), ci = point["runs"], interval["runs"]
-    return Estimate(len(scores), float(iqm), float(mean), (float(ci[0, 0]), float(ci[1, 0])),
-                    (float(ci[0, 1]), float(ci[1, 1])))
+    scores = np.asarray(scores, dtype=np.float64).ravel()
+    resampled = scores[np.random.RandomState(seed).choice(len(scores), (reps, len(scores)))]
+    iqm_ci = np.percentile(trim_mean(resampled, 0.25, axis=1), [2.5, 97.5])
+    mean_ci = np.percentile(resampled.mean(axis=1), [2.5, 97.5])
+    return Estimate(len(scores), float(trim_mean(scores, 0.25)), float(scores.mean()),
+                    (float(iqm_ci[0]), float(iqm_ci[1])), (float(mean_ci[0]), float(mean_ci[1])))
 
 
 def curve_estimates(curves: np.ndarray, reps: int = 500, seed: int = BOOTSTRAP_SEED):
@@ -66,6 +56,35 @@ def curve_estimates(curves: np.ndarray, reps: int = 500, seed: int = BOOTSTRAP_S
     return np.array(iqm), np.array(low), np.array(high)
 
 
+MIN_SEEDS = 3   # fewer runs than this give a number to look at, never a verdict
+VERDICTS = ("reproduced", "better", "worse", "indicative", "not_comparable", "not_run",
+            "no_reference")
+
+
+def verdict(goal: str, paper: float | None, ci: tuple[float, float] | None, n: int,
+            paper_interval: tuple[float, float] | None = None, comparable: bool = True) -> str:
+    """The one rule every table and the leaderboard use to set ours beside a paper value.
+
+    `reproduced`: at least MIN_SEEDS runs and the paper value inside our 95% CI or, for a
+    reference with an interval (the CI of the official seeds' mean, a printed +-), our CI
+    overlapping it; `better` / `worse`: at least MIN_SEEDS runs and our CI clear of it on one side
+    (`goal` says which side is better); `indicative`: fewer runs; `not_comparable`: the protocols
+    differ (declared); `not_run`: no run has the value; `no_reference`: no paper value."""
+    if paper is None:
+        return "no_reference"
+    if not comparable:
+        return "not_comparable"
+    if n == 0 or ci is None:
+        return "not_run"
+    if n < MIN_SEEDS:
+        return "indicative"
+    low, high = ci
+    ref_low, ref_high = paper_interval or (paper, paper)
+    if low <= ref_high and high >= ref_low:
+        return "reproduced"
+    return "better" if (low > ref_high) == (goal == "max") else "worse"
+
+
 def load_runs(root: Path) -> pd.DataFrame:
     """One row per run folder under `root` (any depth): identity, status and final metrics."""
     rows = []
@@ -76,12 +95,16 @@ def load_runs(root: Path) -> pd.DataFrame:
                      "experiment": summary.get("experiment"), "budget": summary.get("budget"),
                      "variant": summary.get("variant", ""),
                      "env_steps": summary.get("env_steps", 0), "wall_s": summary.get("wall_s", 0.0),
+                     "frames": summary.get("frames", summary.get("env_steps", 0)),
                      "final_metric": summary.get("final_metric"),
                      "metric_goals": summary.get("metric_goals", {}),
+                     "arrival_metrics": summary.get("arrival_metrics", []),
+                     "arrived_if": summary.get("arrived_if", "success_rate"),
                      "final_metrics": summary.get("final_metrics", {})})
     return pd.DataFrame(rows, columns=["run_dir", "task", "algo", "seed", "status", "experiment",
-                                       "budget", "variant", "env_steps", "wall_s", "final_metric",
-                                       "metric_goals", "final_metrics"])
+                                       "budget", "variant", "env_steps", "wall_s", "frames",
+                                       "final_metric", "metric_goals", "arrival_metrics",
+                                       "arrived_if", "final_metrics"])
 
 
 def load_curves(run_dirs, metric: str, x: str = "env_steps"):
@@ -118,13 +141,16 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
     if spec.get("from") == "train":
         values = []
         for run_dir in runs[runs.status == "completed"].run_dir:
+            if not (Path(run_dir) / "train.csv").exists():
+                continue
             curve = pd.read_csv(Path(run_dir) / "train.csv")
             if metric in curve and len(curve):
                 tail = curve[curve.env_steps > 0.9 * curve.env_steps.max()][metric].dropna()
                 values += [float(tail.mean())] if len(tail) else []
         return values
-    if "frame" not in spec:
-        return [f[metric] for f in runs[runs.status == "completed"].final_metrics if metric in f]
+    if "frame" not in spec:  # NaN: an arrival metric of a run that never arrived has no value
+        return [f[metric] for f in runs[runs.status == "completed"].final_metrics
+                if metric in f and not np.isnan(f[metric])]
     values = []
     for run_dir in runs[runs.status.isin(["completed", "interrupted"])].run_dir:
         curve = pd.read_csv(Path(run_dir) / "eval.csv")
@@ -132,3 +158,18 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
         if len(at) and metric in at:
             values.append(float(at[metric].iloc[0]))
     return values
+
+
+def arrival(runs: pd.DataFrame, spec: dict) -> float | None:
+    """For a row of a metric that only counts episodes that arrived (the task's
+    `arrival_metrics`), the fraction of final-evaluation episodes that did, over the row's
+    completed runs (per case for a per-case metric); None for any other row."""
+    runs = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])
+                & (runs.status == "completed")]
+    metric, _, case = spec["metric"].partition("@")
+    if runs.empty or "frame" in spec or spec.get("from") == "train" \
+            or metric not in runs.arrival_metrics.iloc[0]:
+        return None
+    key = runs.arrived_if.iloc[0] + (f"@{case}" if case else "")
+    fractions = [f[key] for f in runs.final_metrics if key in f]
+    return float(np.mean(fractions)) if fractions else None

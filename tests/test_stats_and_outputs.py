@@ -8,8 +8,7 @@ import pandas as pd
 import pytest
 
 from bench import leaderboard, plots, reproduce
-from bench.reference import verdict
-from bench.stats import estimate
+from bench.stats import estimate, verdict
 
 
 def test_iqm_and_mean_match_hand_computed_values():
@@ -39,13 +38,41 @@ def test_bootstrap_is_reproducible():
     assert estimate([1, 5, 2, 8, 3]) == estimate([1, 5, 2, 8, 3])
 
 
+def test_estimate_is_rliables_stratified_bootstrap():
+    from rliable import library as rly
+    from rliable import metrics as rly_metrics
+
+    def aggregates(x):
+        return np.array([rly_metrics.aggregate_iqm(x), rly_metrics.aggregate_mean(x)])
+
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 3, 5, 8, 13):
+        scores = rng.normal(size=n) * 10
+        np.random.seed(0)   # rliable draws from the global RNG; ours from its own, seeded alike
+        point, interval = rly.get_interval_estimates({"runs": scores.reshape(-1, 1)}, aggregates,
+                                                     reps=2000)
+        est = estimate(scores)
+        ours = [est.iqm, est.mean, *est.iqm_ci, *est.mean_ci]
+        theirs = [*point["runs"], interval["runs"][0, 0], interval["runs"][1, 0],
+                  interval["runs"][0, 1], interval["runs"][1, 1]]
+        assert ours == pytest.approx(theirs, abs=1e-9)
+
+
 def test_verdicts():
-    assert verdict("min", 3.0, (2.5, 3.5)) == "reproduced"
-    assert verdict("min", 3.0, (1.0, 2.0)) == "better"
-    assert verdict("min", 3.0, (4.0, 5.0)) == "worse"
-    assert verdict("max", 0.9, (0.95, 1.0)) == "better"
-    assert verdict("max", 0.9, (0.1, 0.2)) == "worse"
-    assert verdict("max", None, (0.1, 0.2)) == "no_reference"
+    assert verdict("min", 3.0, (2.5, 3.5), n=3) == "reproduced"
+    assert verdict("min", 3.0, (1.0, 2.0), n=3) == "better"
+    assert verdict("min", 3.0, (4.0, 5.0), n=5) == "worse"
+    assert verdict("max", 0.9, (0.95, 1.0), n=3) == "better"
+    assert verdict("max", 0.9, (0.1, 0.2), n=3) == "worse"
+    assert verdict("max", None, (0.1, 0.2), n=3) == "no_reference"
+    # fewer than 3 seeds: shown, never a verdict, however close
+    assert verdict("max", 0.9, (0.9, 0.9), n=2) == "indicative"
+    assert verdict("max", 0.9, None, n=0) == "not_run"
+    assert verdict("max", 0.9, (0.9, 0.9), n=5, comparable=False) == "not_comparable"
+    # an interval reference: overlap reproduces, clear of it on one side does not
+    assert verdict("max", 10.0, (7.0, 8.5), n=3, paper_interval=(8.0, 12.0)) == "reproduced"
+    assert verdict("max", 10.0, (12.5, 13.0), n=3, paper_interval=(8.0, 12.0)) == "better"
+    assert verdict("min", 10.0, (12.5, 13.0), n=3, paper_interval=(8.0, 12.0)) == "worse"
 
 
 def _write_run(root: Path, task, algo, seed, steps_to_target, status="completed"):
@@ -89,6 +116,7 @@ def test_leaderboard_from_records(records, tmp_path):
     for column in ("task", "algo", "metric", "n_seeds", "iqm", "mean", "ci_low", "ci_high",
                    "env_steps", "wall_s", "paper_value", "paper_source", "verdict", "n_failed"):
         assert column in board.columns
+    board = board[board.task == "ur10/reach"]   # the table's other rows were not run here
     row = board[(board.algo == "dqn") & (board.metric == "steps_to_target")].iloc[0]
     assert row.n_seeds == 5 and row.n_failed == 1
     assert row.iqm == pytest.approx(3.0) and row["mean"] == pytest.approx(3.2)
@@ -110,8 +138,9 @@ def test_reproduction_table_from_records(records, tmp_path):
     assert dqn.paper_value == 3 and dqn.n_seeds == 5 and dqn.n_failed == 1
     assert dqn.verdict == "reproduced"
     markdown = (root / "tables" / "ur10_tab4_5.md").read_text()
-    assert ("| ur10/reach | dqn | steps_to_target | 3 (ur10_thesis Tab. 4-5 (Deep Q-Learning))"
-            in markdown)
+    assert ("| ur10/reach | dqn | steps_to_target | final evaluation "
+            "| 3 (ur10_thesis Tab. 4-5 (Deep Q-Learning)) | 3.00 [3.00, 3.67] | 3.20 | 5 | 1 |  "
+            "| 200 / – | reproduced |") in markdown
     assert (root / "leaderboard.csv").exists()
 
 
@@ -144,7 +173,8 @@ def test_experiments_list_their_sweeps():
     from bench.reference import experiment_sweeps
     assert experiment_sweeps("ur10_tab4_5") == []          # one sweep, from hydra.sweeper.params
     sweeps = experiment_sweeps("wbm_tab4_5")
-    assert {"task": "kelo/navigation", "algo": "ppo,ppo_linear", "seed": "0,1,2,3,4"} in sweeps
+    assert any(s["algo"] == "ppo,ppo_linear" and "kelo/navigation_active4" in s["task"]
+               and s["seed"] == "0,1,2,3,4" for s in sweeps)
     assert any(s["algo"] == "sac" and "budget.total_steps" in s for s in sweeps)
 
 
@@ -188,8 +218,8 @@ def test_training_rows_average_the_last_tenth_and_tables_split_by_paper_table(tm
     assert set(viii.metric.str.split(" ").str[0]) == {"high_return", "man_return", "nav_return"}
     assert "final_error" in set(ix.metric)
     assert "high_return" not in set(ix.metric.str.split(" ").str[0])
-    high = viii[viii.algo == "HRL-pretrained high level"].iloc[0]
+    high = viii[viii.label == "HRL-pretrained high level"].iloc[0]
     assert high.n_seeds == 2 and high.paper_value == pytest.approx(14.3)
+    assert high.verdict == "indicative" and high.protocol == "training average"
     assert high["mean"] == pytest.approx(15.5)
-    assert "(training, last 10%)" in high.metric
     assert (tables / "wbm_tab8.md").read_text().startswith("# wbm_tab8: ours vs paper")

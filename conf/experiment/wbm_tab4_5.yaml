@@ -18,36 +18,36 @@ hydra:
     params:
       seed: 0,1
 
-# One Hydra sweep is a cartesian product; these are the thesis's seven settings. On 2 cores the
-# passive PPO settings get 5 seeds, the active-wheel ones (which failed in the thesis) 1, and SAC
-# one seed at 40% of PPO's steps: it updates every step and is ~30x slower per step here.
+# One Hydra sweep is a cartesian product; these are the thesis's seven settings, 5 seeds each as
+# the thesis averages 5 runs (Table II). SAC runs 40% of PPO's steps: it updates every step.
 sweeps:
-  - {task: kelo/navigation, algo: "ppo,ppo_linear", seed: "0,1,2,3,4"}
-  - {task: "kelo/navigation_active4,kelo/navigation_active8", algo: "ppo,ppo_linear", seed: 0}
-  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000, seed: 0}
+  - {task: "kelo/navigation,kelo/navigation_active4,kelo/navigation_active8",
+     algo: "ppo,ppo_linear", seed: "0,1,2,3,4"}
+  - {task: kelo/navigation, algo: sac, budget.total_steps: 40000, budget.eval_every: 10000,
+     seed: "0,1,2,3,4"}
 
-# Our return is the final deterministic evaluation on Table V's four goals (5, 5, 5.94 and 5.94 m
-# away: at most 25, 25, 25.94, 25.94 with the +20 goal bonus); the thesis's Table IV return is its
-# training average on 6 m goals (at most 26). Read the rows as "reaches the goal or not".
+# Table IV is the thesis's training result: the average return of its training episodes (6 m
+# goals at a random bearing, as ours). Ours is train.csv's episode_return over the last 10% of the
+# steps. The final evaluation on Table V's four goals (5 and 5.94 m away) is in the leaderboard.
 # One table file per thesis table (results/tables/<file>.{csv,md}), beside the experiment's own.
 table_files:
   wbm_tab4: [IV]
   wbm_tab5: [V]
 table:
-  - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: return_mean,
+  - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: episode_return, from: train,
      paper: {source: wbm_thesis, table: IV, method: PPO-tanh passive, task: navigation, metric: average_return}}
-  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: return_mean,
+  - {task: kelo/navigation, algo: sac, label: SAC-tanh passive, metric: episode_return, from: train,
      variant: "budget.eval_every=10000,budget.total_steps=40000",
      paper: {source: wbm_thesis, table: IV, method: SAC-tanh passive, task: navigation, metric: average_return}}
-  - {task: kelo/navigation, algo: ppo_linear, label: PPO-linear passive, metric: return_mean,
+  - {task: kelo/navigation, algo: ppo_linear, label: PPO-linear passive, metric: episode_return, from: train,
      paper: {source: wbm_thesis, table: IV, method: PPO-linear passive, task: navigation, metric: average_return}}
-  - {task: kelo/navigation_active4, algo: ppo, label: PPO-tanh active-4, metric: return_mean,
+  - {task: kelo/navigation_active4, algo: ppo, label: PPO-tanh active-4, metric: episode_return, from: train,
      paper: {source: wbm_thesis, table: IV, method: PPO-tanh active-4, task: navigation, metric: average_return}}
-  - {task: kelo/navigation_active8, algo: ppo, label: PPO-tanh active-8, metric: return_mean,
+  - {task: kelo/navigation_active8, algo: ppo, label: PPO-tanh active-8, metric: episode_return, from: train,
      paper: {source: wbm_thesis, table: IV, method: PPO-tanh active-8, task: navigation, metric: average_return}}
-  - {task: kelo/navigation_active4, algo: ppo_linear, label: PPO-linear active-4, metric: return_mean,
+  - {task: kelo/navigation_active4, algo: ppo_linear, label: PPO-linear active-4, metric: episode_return, from: train,
      paper: {source: wbm_thesis, table: IV, method: PPO-linear active-4, task: navigation, metric: average_return}}
-  - {task: kelo/navigation_active8, algo: ppo_linear, label: PPO-linear active-8, metric: return_mean,
+  - {task: kelo/navigation_active8, algo: ppo_linear, label: PPO-linear active-8, metric: episode_return, from: train,
      paper: {source: wbm_thesis, table: IV, method: PPO-linear active-8, task: navigation, metric: average_return}}
   # Table V: the trained policies driven to four goals 5 m away (evaluation cases).
   - {task: kelo/navigation, algo: ppo, label: PPO-tanh passive, metric: "peak_deviation@g5_0",
