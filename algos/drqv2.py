@@ -178,13 +178,24 @@ class FrameReplay:
 
     Slot p (absolute position; memmap row p % capacity) holds the frame seen after step p, the
     action that led to it (zeros at an episode's first frame), its reward and discount
-    (0 on termination), and the position where its episode started."""
+    (0 on termination), and the position where its episode started.
+
+    `sampling="episodes"` is the official loader's: a completed episode uniformly, then a step of
+    it with all n steps ahead inside it (never the episode in progress, never a start in an
+    episode's last n-1 steps). `sampling="steps"` draws any stored step with a next step, the
+    episode in progress included, and cuts the n-step return at an episode's end."""
+
+    SAMPLINGS = ("episodes", "steps")
 
     def __init__(self, directory: Path, capacity: int, frame_shape, action_dim: int,
-                 frame_stack: int, nstep: int, gamma: float):
+                 frame_stack: int, nstep: int, gamma: float, sampling: str = "episodes"):
+        if sampling not in self.SAMPLINGS:
+            raise ValueError(f"sampling={sampling!r}; valid: {', '.join(self.SAMPLINGS)}")
         directory.mkdir(parents=True, exist_ok=True)
         self.capacity, self.frame_stack, self.nstep, self.gamma = (capacity, frame_stack, nstep,
                                                                    gamma)
+        self.sampling = sampling
+        self.episodes: list[tuple[int, int]] = []   # completed episodes: [start, end) positions
         self.size = 0  # positions written so far (absolute)
         mode = "r+" if (directory / "frames.u8").exists() else "w+"
 
@@ -203,6 +214,9 @@ class FrameReplay:
 
     def add(self, frame, action, reward: float, discount: float) -> None:
         self._write(frame, action, reward, discount)
+
+    def end_episode(self) -> None:
+        self.episodes.append((self._episode_start, self.size))
 
     def _write(self, frame, action, reward, discount):
         row = self.size % self.capacity
@@ -232,9 +246,31 @@ class FrameReplay:
         frames = self.frames[stacked % self.capacity]           # [B, K, C, H, W]
         return frames.reshape(len(positions), -1, *frames.shape[-2:])
 
-    def sample(self, batch_size: int, generator: torch.Generator | None = None):
-        """Uniform over stored steps that have a next step in the same episode; the n-step return
-        stops early at an episode's end (termination: discount 0, time limit: bootstrap)."""
+    def _sampleable_episodes(self) -> np.ndarray:
+        """[E, 2] start, end of the completed episodes still whole in storage and longer than n
+        steps (the oldest are overwritten first, and drop out as the official buffer's do)."""
+        oldest = max(0, self.size - self.capacity)
+        while self.episodes and self.episodes[0][0] < oldest:
+            self.episodes.pop(0)
+        spans = np.asarray(self.episodes, dtype=np.int64).reshape(-1, 2)
+        return spans[spans[:, 1] - spans[:, 0] > self.nstep]
+
+    def can_sample(self) -> bool:
+        if self.sampling == "episodes":
+            return len(self._sampleable_episodes()) > 0
+        return self.size - max(0, self.size - self.capacity) > self.nstep + 1
+
+    def _draw_from_episodes(self, batch_size, generator) -> np.ndarray:
+        spans = self._sampleable_episodes()
+        if not len(spans):
+            raise RuntimeError("replay holds no completed episode longer than n-step needs")
+        chosen = spans[torch.randint(len(spans), (batch_size,), generator=generator).numpy()]
+        starts_per_episode = chosen[:, 1] - self.nstep - chosen[:, 0]   # t in [start, end-1-n]
+        offset = (torch.rand(batch_size, generator=generator, dtype=torch.float64).numpy()
+                  * starts_per_episode).astype(np.int64)
+        return chosen[:, 0] + offset
+
+    def _draw_steps(self, batch_size, generator) -> np.ndarray:
         oldest = max(0, self.size - self.capacity)
         low, high = oldest, self.size - 1 - self.nstep   # keep n steps of lookahead stored
         if high < low:
@@ -246,6 +282,14 @@ class FrameReplay:
             valid = self.starts[(draw + 1) % self.capacity] == self.starts[draw % self.capacity]
             t[todo[valid]] = draw[valid]
             todo = todo[~valid]
+        return t
+
+    def sample(self, batch_size: int, generator: torch.Generator | None = None):
+        """A batch of (obs, action, n-step reward, discount, obs n steps on), drawn as `sampling`
+        says; with "steps" the n-step return stops early at an episode's end (termination:
+        discount 0, time limit: bootstrap)."""
+        t = (self._draw_from_episodes if self.sampling == "episodes"
+             else self._draw_steps)(batch_size, generator)
         ahead = t[:, None] + np.arange(1, self.nstep + 1)[None, :]                # [B, n]
         same_episode = self.starts[ahead % self.capacity] == self.starts[t % self.capacity][:, None]
         in_reach = np.cumprod(same_episode, axis=1).astype(bool)
@@ -269,10 +313,12 @@ class FrameReplay:
 
     def state_dict(self):
         self.flush()  # frames live on disk; the checkpoint keeps where to continue
-        return {"size": self.size, "episode_start": self._episode_start}
+        return {"size": self.size, "episode_start": self._episode_start,
+                "episodes": list(self.episodes)}
 
     def load_state_dict(self, state):
         self.size, self._episode_start = state["size"], state["episode_start"]
+        self.episodes = [tuple(e) for e in state.get("episodes", [])]
 
 
 class DrQV2(Algorithm):
@@ -309,7 +355,8 @@ class DrQV2(Algorithm):
         replay_dir = (Path(workdir) if workdir else Path(cfg["replay_dir"])) / "replay"
         self.replay = FrameReplay(replay_dir, int(cfg["buffer_size"]),
                                   (channels // self.frame_stack, image_size, image_size),
-                                  action_dim, self.frame_stack, int(cfg["nstep"]), self.gamma)
+                                  action_dim, self.frame_stack, int(cfg["nstep"]), self.gamma,
+                                  str(cfg.get("sampling", "episodes")))
         self.steps, self.updates, self._episode_open = 0, 0, False
 
     # --- acting -----------------------------------------------------------------------------
@@ -338,7 +385,7 @@ class DrQV2(Algorithm):
     # --- learning ---------------------------------------------------------------------------
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         self._store(batch)
-        if self.steps < self.seed_steps or self.replay.size <= self.replay.nstep + 1:
+        if self.steps < self.seed_steps or not self.replay.can_sample():
             return {}
         obs, action, reward, discount, next_obs = (x.to(self.device, non_blocking=True)
                                                    for x in self.replay.sample(self.batch_size))
@@ -358,6 +405,8 @@ class DrQV2(Algorithm):
             self.replay.add(next_td["pixels"][-channels:].numpy(), unscaled.numpy(),
                             float(next_td["reward"]), 1.0 - float(next_td["terminated"]))
             self._episode_open = not bool(next_td["done"])
+            if not self._episode_open:
+                self.replay.end_episode()
             self.steps += 1
 
     def update_networks(self, obs, action, reward, discount, next_obs) -> dict[str, float]:

@@ -40,6 +40,8 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         for i in range(args.transitions):
             if i % EPISODE == 0:
+                if i:
+                    replay.end_episode()
                 replay.add_first(frame)
             else:
                 replay.add(frame, action, 0.0, 1.0)

@@ -43,16 +43,54 @@ def test_truncated_normal_sample_clips_noise_and_bounds_actions():
     assert wide.max() < 1.0 and wide.min() > -1.0
 
 
-def _replay(tmp_path, nstep=3, gamma=0.9, stack=3):
+def _replay(tmp_path, nstep=3, gamma=0.9, stack=3, sampling="steps"):
     return FrameReplay(tmp_path / "replay", capacity=100, frame_shape=(1, 2, 2), action_dim=1,
-                       frame_stack=stack, nstep=nstep, gamma=gamma)
+                       frame_stack=stack, nstep=nstep, gamma=gamma, sampling=sampling)
 
 
 def _frame(position):  # each frame carries its slot position, so a sample says where it came from
     return np.full((1, 2, 2), position, np.uint8)
 
 
+def test_official_sampling_draws_completed_episodes_with_all_n_steps_inside(tmp_path):
+    """The official loader: a completed episode uniformly, then a start with n steps ahead in
+    it; the episode in progress is never drawn."""
+    replay, gamma = _replay(tmp_path, sampling="episodes"), 0.9
+    assert not replay.can_sample()
+    replay.add_first(_frame(0))
+    for p in range(1, 5):                                   # episode 1: slots 0-4 (4 steps)
+        replay.add(_frame(p), np.array([p / 10], np.float32), float(p), 1.0)
+    assert not replay.can_sample()                          # still in progress
+    replay.end_episode()
+    replay.add_first(_frame(5))
+    for p in range(6, 16):                                  # episode 2: slots 5-15 (10 steps)
+        replay.add(_frame(p), np.array([p / 10], np.float32), 1.0,
+                   discount=0.0 if p == 15 else 1.0)
+    replay.end_episode()
+    replay.add_first(_frame(16))                            # episode 3: in progress
+    for p in range(17, 30):
+        replay.add(_frame(p), np.zeros(1, np.float32), 100.0, 1.0)
+    assert replay.can_sample()
+
+    torch.manual_seed(0)
+    obs, action, reward, discount, next_obs = replay.sample(4000)
+    t = obs[:, -1, 0, 0].long().numpy()
+    assert set(t) == {0, 1} | set(range(5, 13))             # never the last n-1 starts, nor 16+
+    assert 0.45 < np.isin(t, [0, 1]).mean() < 0.55          # each episode half the draws
+    last = next_obs[:, -1, 0, 0].long().numpy()
+    assert (last == t + 3).all()                            # always the full n steps ahead
+    assert action[:, 0].numpy() == pytest.approx((t + 1) / 10)   # the action taken from t
+    in_first = t < 5
+    expected = np.where(in_first, (t + 1) + gamma * (t + 2) + gamma ** 2 * (t + 3),
+                        1 + gamma + gamma ** 2)
+    assert reward[:, 0].numpy() == pytest.approx(expected, rel=1e-6)
+    terminal = t == 12                                      # its third step is the termination
+    assert discount[terminal, 0].numpy() == pytest.approx(0.0)
+    assert discount[~terminal, 0].numpy() == pytest.approx(gamma ** 3, rel=1e-6)
+
+
 def test_nstep_return_and_frame_stack_match_a_hand_computed_episode(tmp_path):
+    """sampling="steps": every stored step with a next step, the n-step return cut at the end."""
     replay, gamma = _replay(tmp_path), 0.9
     rewards = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]          # slot p's reward (p=0: the reset frame)
     replay.add_first(_frame(0))
@@ -91,12 +129,13 @@ def test_nstep_return_and_frame_stack_match_a_hand_computed_episode(tmp_path):
 
 
 def test_replay_resumes_from_its_files(tmp_path):
-    replay = _replay(tmp_path)
+    replay = _replay(tmp_path, sampling="episodes")
     replay.add_first(_frame(0))
     for p in range(1, 10):
         replay.add(_frame(p), np.zeros(1, np.float32), float(p), 1.0)
+    replay.end_episode()
     state = replay.state_dict()
-    reopened = _replay(tmp_path)
+    reopened = _replay(tmp_path, sampling="episodes")
     reopened.load_state_dict(state)
     torch.manual_seed(1)
     first = replay.sample(32)

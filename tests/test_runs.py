@@ -112,10 +112,11 @@ RESUMABLE = {
             "budget.eval_every=250", "algo.learning_starts=256", "algo.batch_size=64"],
     "ppo": ["task=ur10/reach_continuous", "algo=ppo", "budget.total_steps=3000",
             "budget.eval_every=500", "algo.frames_per_batch=250", "algo.epochs=2"],
-    # pixels, the on-disk frame replay and a DMC episode cut mid-way by the kill
+    # pixels, the on-disk frame replay sampling completed episodes (DMC's are 500 steps: the
+    # kill comes after the first one ended, mid-way through the second)
     "drqv2": ["task=dmc/cartpole_balance", "task.obs=fixed", "task.image_size=64",
-              "task.max_episode_steps=50", "algo=drqv2", "budget.total_steps=400",
-              "budget.eval_every=100", "budget.eval_episodes=1", "algo.num_seed_frames=200",
+              "algo=drqv2", "budget.total_steps=1200",
+              "budget.eval_every=300", "budget.eval_episodes=1", "algo.num_seed_frames=200",
               "algo.num_expl_steps=50", "algo.batch_size=32", "algo.hidden_dim=64",
               "algo.buffer_size=5000"],
     # three learners, an option running across the kill, and a high-level transition left open

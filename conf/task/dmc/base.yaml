@@ -14,6 +14,12 @@ max_episode_steps: 500     # agent steps: 1000 simulator steps / action_repeat
 metrics: []
 metric_goals: {return_mean: max}
 final_metric: return_mean
+# DrQ-v2's official per-task presets (its cfgs/task/*.yaml) sit in the named configs beside this
+# file as `drqv2: {stddev_schedule, nstep, batch_size}`. Any other task gets the defaults
+# (easy: linear(1.0,0.1,100000), nstep 3, batch 256); the official medium tasks (acrobot_swingup,
+# cartpole_swingup_sparse, cheetah_run, finger_turn_*, hopper_hop, quadruped_*, reach_duplo,
+# reacher_*, walker_run) need task.drqv2.stddev_schedule="linear(1.0,0.1,500000)", and the
+# walker tasks task.drqv2.nstep=1 task.drqv2.batch_size=512.
 budgets:                   # env (agent) steps; frames = steps x action_repeat
   smoke: {total_steps: 200, eval_every: 100, eval_episodes: 1, train_log_every: 100}
   cpu: {total_steps: 50000, eval_every: 5000, eval_episodes: 5, train_log_every: 1000}
