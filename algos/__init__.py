@@ -25,7 +25,8 @@ from tensordict import TensorDictBase
 from torchrl.data import Categorical
 
 ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn": "algos.dqn",
-         "sac": "algos.sac", "ppo": "algos.ppo", "ppo_linear": "algos.ppo", "drqv2": "algos.drqv2",
+         "sac": "algos.sac", "sac_cleanrl": "algos.sac", "ppo": "algos.ppo",
+         "ppo_linear": "algos.ppo", "ppo_cleanrl": "algos.ppo", "drqv2": "algos.drqv2",
          "hrl_joint": "algos.hierarchical", "hrl_pretrained": "algos.hierarchical",
          "saycan": "algos.saycan"}
 

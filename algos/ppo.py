@@ -8,12 +8,22 @@ not drown a small dense one in the critic's error (the run still reports the tas
 Continuous actions use a Gaussian head, tanh-squashed into the action bounds
 (`policy_output: tanh`) or unsquashed and clipped by the env (`linear`; the whole-body thesis
 compares both); discrete actions use a categorical head.
+
+CleanRL's `ppo_continuous_action.py` (conf/algo/ppo_cleanrl.yaml) is these options: `init:
+orthogonal` (gain sqrt 2 for hidden layers, 0.01 for the policy's output, 1 for the value's),
+`log_std: state_independent` (a learned vector, exp-mapped, started at 0), `clip_value` (the
+value loss of the more pessimistic of the clipped and unclipped predictions), `value_coeff:
+0.25` (CleanRL's 0.5 x 0.5 MSE; TorchRL's l2 is the plain MSE), `anneal_lr_steps` (the learning
+rate falls linearly to 0 over that many env steps) and `reward_norm` (rewards divided by the
+running standard deviation of the discounted return, then clipped to +-10, as gymnasium's
+NormalizeReward and TransformReward do in CleanRL's env), with Adam's `adam_eps` 1e-5.
 """
 from __future__ import annotations
 
 import torch
 from tensordict import TensorDict, TensorDictBase
 from tensordict.nn import (
+    AddStateIndependentNormalScale,
     InteractionType,
     NormalParamExtractor,
     TensorDictModule,
@@ -36,19 +46,33 @@ class _CategoricalFromLogits(torch.distributions.Categorical):
         return self.probs.argmax(-1)
 
 
+def _mlp(cfg, in_features: int, out_features: int, output_gain: float) -> MLP:
+    net = MLP(in_features=in_features, out_features=out_features, num_cells=list(cfg["hidden"]),
+              activation_class=getattr(torch.nn, cfg["activation"]))
+    if cfg.get("init", "default") == "orthogonal":
+        layers = [m for m in net.modules() if isinstance(m, torch.nn.Linear)]
+        for layer in layers:
+            torch.nn.init.orthogonal_(layer.weight,
+                                      output_gain if layer is layers[-1] else 2 ** 0.5)
+            torch.nn.init.zeros_(layer.bias)
+    return net
+
+
 def _policy(cfg, obs_dim, action_spec) -> ProbabilisticActor:
-    hidden, activation = list(cfg["hidden"]), getattr(torch.nn, cfg["activation"])
     if isinstance(action_spec, Categorical):
-        net = MLP(in_features=obs_dim, out_features=action_spec.space.n, num_cells=hidden,
-                  activation_class=activation)
+        net = _mlp(cfg, obs_dim, action_spec.space.n, output_gain=0.01)
         return ProbabilisticActor(TensorDictModule(net, in_keys=["observation"],
                                                    out_keys=["logits"]),
                                   in_keys=["logits"], spec=action_spec,
                                   distribution_class=_CategoricalFromLogits, return_log_prob=True,
                                   default_interaction_type=InteractionType.RANDOM)
     act_dim = action_spec.shape[-1]
-    net = torch.nn.Sequential(MLP(in_features=obs_dim, out_features=2 * act_dim, num_cells=hidden,
-                                  activation_class=activation), NormalParamExtractor())
+    if cfg.get("log_std", "state_dependent") == "state_independent":
+        net = torch.nn.Sequential(_mlp(cfg, obs_dim, act_dim, output_gain=0.01),
+                                  AddStateIndependentNormalScale(act_dim, scale_mapping="exp"))
+    else:
+        net = torch.nn.Sequential(_mlp(cfg, obs_dim, 2 * act_dim, output_gain=0.01),
+                                  NormalParamExtractor())
     if cfg["policy_output"] == "tanh":
         distribution, kwargs = TanhNormal, {"low": action_spec.space.low,
                                             "high": action_spec.space.high}
@@ -101,17 +125,22 @@ class PPO(Algorithm):
     def __init__(self, cfg, observation_spec, action_spec):
         obs_dim = observation_spec["observation"].shape[-1]
         self.actor = _policy(cfg, obs_dim, action_spec)
-        critic = ValueOperator(MLP(in_features=obs_dim, out_features=1,
-                                   num_cells=list(cfg["hidden"]),
-                                   activation_class=getattr(torch.nn, cfg["activation"])),
-                               in_keys=["observation"])
+        critic = ValueOperator(_mlp(cfg, obs_dim, 1, output_gain=1.0), in_keys=["observation"])
         self.advantage = GAE(gamma=float(cfg["gamma"]), lmbda=float(cfg["gae_lambda"]),
                              value_network=critic, average_gae=False)
         self.loss = ClipPPOLoss(self.actor, critic, clip_epsilon=float(cfg["clip_epsilon"]),
                                 entropy_coeff=float(cfg["entropy_coeff"]),
                                 critic_coeff=float(cfg["value_coeff"]), loss_critic_type="l2",
-                                normalize_advantage=True)
-        self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=float(cfg["lr"]))
+                                normalize_advantage=True, clip_value=cfg.get("clip_value"))
+        self.lr = float(cfg["lr"])
+        self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=self.lr,
+                                          eps=float(cfg.get("adam_eps", 1e-8)))
+        self.anneal_lr_steps = cfg.get("anneal_lr_steps")
+        self.gamma = float(cfg["gamma"])
+        # the discounted return of each env so far, and its running spread (reward_norm)
+        self.return_stats = RunningNorm(1) if cfg.get("reward_norm", False) else None
+        self.running_return = None
+        self.env_steps = 0
         self.frames_per_batch = int(cfg["frames_per_batch"])
         self.epochs, self.minibatch_size = int(cfg["epochs"]), int(cfg["minibatch_size"])
         self.max_grad_norm = float(cfg["max_grad_norm"])
@@ -135,9 +164,15 @@ class PPO(Algorithm):
         if self.obs_norm is not None:
             for key in ("observation", ("next", "observation")):
                 batch[key] = self.obs_norm(batch[key])
+        if self.return_stats is not None:
+            batch["next", "reward"] = self._normalised_rewards(batch)
         if self.reward_clip is not None:
             batch["next", "reward"] = batch["next", "reward"].clamp(-self.reward_clip,
                                                                     self.reward_clip)
+        if self.anneal_lr_steps:
+            for group in self.optimizer.param_groups:
+                group["lr"] = self.lr * max(0.0, 1.0 - self.env_steps / self.anneal_lr_steps)
+        self.env_steps += batch.numel()
         with torch.no_grad():
             self.advantage(batch)                   # time-ordered batch: GAE over its episodes
         flat = batch.reshape(-1)
@@ -158,17 +193,38 @@ class PPO(Algorithm):
             self.obs_norm.update(raw)
         return metrics
 
+    def _normalised_rewards(self, batch) -> torch.Tensor:
+        """Rewards over the running std of the discounted return (the statistics of the batches
+        before this one; this batch's returns join them after), clipped to +-10."""
+        reward = batch["next", "reward"]                 # [..., time, 1]
+        done = batch["next", "done"].to(reward.dtype)
+        if self.running_return is None:
+            self.running_return = torch.zeros_like(reward[..., 0, :])
+        returns = []
+        for t in range(reward.shape[-2]):
+            self.running_return = self.running_return * self.gamma + reward[..., t, :]
+            returns.append(self.running_return)
+            self.running_return = self.running_return * (1.0 - done[..., t, :])
+        scaled = (reward / (self.return_stats.var + 1e-8).sqrt()).clamp(-10.0, 10.0)
+        self.return_stats.update(torch.stack(returns, -2).reshape(-1, 1))
+        return scaled
+
     def state_dict(self):
         return {"loss": self.loss.state_dict(), "optimizer": self.optimizer.state_dict(),
-                "updates": self.updates,
-                "obs_norm": None if self.obs_norm is None else self.obs_norm.state_dict()}
+                "updates": self.updates, "env_steps": self.env_steps,
+                "obs_norm": None if self.obs_norm is None else self.obs_norm.state_dict(),
+                "return_stats": (None if self.return_stats is None
+                                 else (self.return_stats.state_dict(), self.running_return))}
 
     def load_state_dict(self, state):
         self.loss.load_state_dict(state["loss"])
         self.optimizer.load_state_dict(state["optimizer"])
-        self.updates = state["updates"]
+        self.updates, self.env_steps = state["updates"], state.get("env_steps", 0)
         if self.obs_norm is not None:
             self.obs_norm.load_state_dict(state["obs_norm"])
+        if self.return_stats is not None:
+            stats, self.running_return = state["return_stats"]
+            self.return_stats.load_state_dict(stats)
 
 
 def incompatibility(observation_spec, action_spec):

@@ -2,7 +2,11 @@
 
 A tanh-squashed Gaussian actor, twin Q-networks with Polyak-averaged targets, and automatic
 entropy tuning towards -|A|; random actions until `learning_starts`, then `updates_per_step`
-gradient steps per collected frame (SB3 / CleanRL defaults in conf/algo/sac.yaml).
+gradient steps per collected frame (SB3 defaults in conf/algo/sac.yaml). CleanRL's variant
+(conf/algo/sac_cleanrl.yaml) differs in three settings offered here: `q_lr` / `alpha_lr` (1e-3),
+`policy_frequency` (2: the actor and temperature step twice every second Q step, after it) and
+`log_std_bounds` ([-5, 2]: the log-std head squashed by tanh into them, where TorchRL's default
+maps it through a biased softplus).
 """
 from __future__ import annotations
 
@@ -28,13 +32,28 @@ STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "rewar
 VECTOR_ENVS = True  # acts on a batch of envs (num_envs > 1); replay flattens it
 
 
+class BoundedLogStd(torch.nn.Module):
+    """(loc, scale) with log(scale) = tanh(x) mapped onto [low, high], as CleanRL's actor."""
+
+    def __init__(self, low: float, high: float):
+        super().__init__()
+        self.low, self.high = float(low), float(high)
+
+    def forward(self, x):
+        loc, log_std = x.chunk(2, -1)
+        log_std = self.low + 0.5 * (self.high - self.low) * (torch.tanh(log_std) + 1.0)
+        return loc, log_std.exp()
+
+
 class SAC(Algorithm):
     def __init__(self, cfg, observation_spec, action_spec):
         obs_dim, act_dim = observation_spec["observation"].shape[-1], action_spec.shape[-1]
         hidden = list(cfg["hidden"])
+        bounds = cfg.get("log_std_bounds")
         policy_net = torch.nn.Sequential(MLP(in_features=obs_dim, out_features=2 * act_dim,
                                              num_cells=hidden, activation_class=torch.nn.ReLU),
-                                         NormalParamExtractor())
+                                         BoundedLogStd(*bounds) if bounds
+                                         else NormalParamExtractor())
         self.actor = ProbabilisticActor(
             TensorDictModule(policy_net, in_keys=["observation"], out_keys=["loc", "scale"]),
             in_keys=["loc", "scale"], spec=action_spec, distribution_class=TanhNormal,
@@ -49,13 +68,15 @@ class SAC(Algorithm):
                             action_spec=action_spec)
         self.loss.make_value_estimator(gamma=float(cfg["gamma"]))
         self.target_update = SoftUpdate(self.loss, tau=float(cfg["tau"]))
+        lr = float(cfg["lr"])
         self.optimizers = {
-            "actor": torch.optim.Adam(self.loss.actor_network_params.values(True, True),
-                                      lr=cfg["lr"]),
+            "actor": torch.optim.Adam(self.loss.actor_network_params.values(True, True), lr=lr),
             "qvalue": torch.optim.Adam(self.loss.qvalue_network_params.values(True, True),
-                                       lr=cfg["lr"]),
-            "alpha": torch.optim.Adam([self.loss.log_alpha], lr=cfg["lr"]),
+                                       lr=float(cfg.get("q_lr") or lr)),
+            "alpha": torch.optim.Adam([self.loss.log_alpha],
+                                      lr=float(cfg.get("alpha_lr") or lr)),
         }
+        self.policy_frequency = int(cfg.get("policy_frequency") or 1)
         self.replay = TransitionReplay(int(cfg["buffer_size"]), int(cfg["batch_size"]),
                                        STORED_KEYS)
         self.action_spec = action_spec
@@ -81,17 +102,31 @@ class SAC(Algorithm):
         metrics = {}
         while self._update_credit >= 1:
             self._update_credit -= 1
-            losses = self.loss(self.replay.sample())
-            for optimizer in self.optimizers.values():
-                optimizer.zero_grad()
-            (losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]).backward()
-            for optimizer in self.optimizers.values():
-                optimizer.step()
+            batch = self.replay.sample()
+            if self.policy_frequency == 1:   # every network one step on one loss evaluation
+                losses = self._step(batch, ("loss_actor", "loss_qvalue", "loss_alpha"),
+                                    self.optimizers.values())
+            else:                            # Q every step; actor and alpha delayed, after it
+                losses = self._step(batch, ("loss_qvalue",), [self.optimizers["qvalue"]])
+                if self.updates % self.policy_frequency == 0:
+                    for _ in range(self.policy_frequency):
+                        losses = self._step(batch, ("loss_actor", "loss_alpha"),
+                                            [self.optimizers["actor"], self.optimizers["alpha"]])
             self.target_update.step()
             self.updates += 1
             metrics = {k: float(losses[k].detach()) for k in
                        ("loss_actor", "loss_qvalue", "loss_alpha", "alpha", "entropy")}
         return metrics
+
+    def _step(self, batch, terms, optimizers):
+        """One gradient step of `optimizers` on the sum of the SAC loss `terms`."""
+        losses = self.loss(batch)
+        for optimizer in self.optimizers.values():
+            optimizer.zero_grad()
+        sum(losses[term] for term in terms).backward()
+        for optimizer in optimizers:
+            optimizer.step()
+        return losses
 
     def state_dict(self):
         return {"loss": self.loss.state_dict(), "replay": self.replay.state_dict(),

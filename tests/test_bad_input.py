@@ -7,8 +7,8 @@ from tests.conftest import run_cli
 CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
     "algo=nope":
-        "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_linear, "
-        "qlearning, random, sac, saycan",
+        "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_cleanrl, "
+        "ppo_linear, qlearning, random, sac, sac_cleanrl, saycan",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",

@@ -1,7 +1,7 @@
 """PPO's input standardisation and reward clipping (algos/ppo.py)."""
 import torch
 from tensordict import TensorDict
-from torchrl.data import Categorical, Composite, Unbounded
+from torchrl.data import Bounded, Categorical, Composite, Unbounded
 
 import algos
 from algos.ppo import RunningNorm
@@ -84,3 +84,74 @@ def test_rewards_are_clipped_for_learning_only(monkeypatch):
     torch.testing.assert_close(seen["reward"], original.clamp(-1.0, 1.0))
     assert seen["reward"].abs().max() == 1.0 and original.abs().max() > 1.0
     torch.testing.assert_close(batch["next", "reward"], original)
+
+
+# --- CleanRL's options (conf/algo/ppo_cleanrl.yaml) -------------------------------------------
+def _cleanrl_ppo(*overrides):
+    cfg = compose_cfg("task=ur10/reach_continuous", "algo=ppo_cleanrl", "algo.frames_per_batch=64",
+                      "algo.minibatch_size=32", "algo.epochs=1", "budget.total_steps=256",
+                      *overrides)
+    spec = Composite(observation=Unbounded(shape=(3,)))
+    return algos.build(cfg.algo, spec, Bounded(-1.0, 1.0, shape=(2,)))
+
+
+def _linear_layers(module):
+    return [m for m in module.modules() if isinstance(m, torch.nn.Linear)]
+
+
+def test_cleanrl_policy_is_orthogonal_with_a_state_independent_log_std():
+    ppo = _cleanrl_ppo()
+    actor_layers = _linear_layers(ppo.actor)
+    critic_layers = _linear_layers(ppo.loss.critic_network)
+    for layers, output_gain in ((actor_layers, 0.01), (critic_layers, 1.0)):
+        for layer in layers:
+            gain = output_gain if layer is layers[-1] else 2 ** 0.5
+            w = layer.weight.detach()
+            rows = min(w.shape)   # an orthogonal matrix times the gain: W W^T = gain^2 I
+            gram = w @ w.T if w.shape[0] <= w.shape[1] else w.T @ w
+            torch.testing.assert_close(gram, gain ** 2 * torch.eye(rows), atol=1e-5, rtol=0)
+            assert not layer.bias.detach().any()
+    assert actor_layers[-1].out_features == 2          # the mean only: the scale is a parameter
+    out = ppo.actor(TensorDict({"observation": torch.randn(5, 3)}, [5]))
+    torch.testing.assert_close(out["scale"], torch.ones(5, 2))   # exp(0) for every state
+
+
+def _continuous_batch(n=64, reward=1.0, done_at=()):
+    done = torch.zeros(n, 1, dtype=torch.bool)
+    done[list(done_at)] = True
+    return TensorDict({"observation": torch.randn(n, 3), "action": torch.zeros(n, 2),
+                       "action_log_prob": torch.zeros(n),
+                       "next": TensorDict({"observation": torch.randn(n, 3),
+                                           "reward": torch.full((n, 1), reward), "done": done,
+                                           "terminated": done.clone()}, [n])}, [n])
+
+
+def test_rewards_are_scaled_by_the_running_std_of_the_discounted_return(monkeypatch):
+    ppo, gamma = _cleanrl_ppo(), 0.99
+    seen = []
+    advantage = ppo.advantage
+
+    def spy(td):
+        seen.append(td["next", "reward"].clone())
+        return advantage(td)
+
+    monkeypatch.setattr(ppo, "advantage", spy)
+    ppo.update(_continuous_batch(done_at=(31,)))
+    torch.testing.assert_close(seen[0], torch.ones(64, 1))   # no statistics yet: unscaled
+    returns, g = [], 0.0                                      # the first batch's returns
+    for t in range(64):
+        g = g * gamma + 1.0
+        returns.append(g)
+        g = 0.0 if t == 31 else g
+    ppo.update(_continuous_batch())
+    expected = 1.0 / (torch.tensor(returns).var(unbiased=False) + 1e-8).sqrt()
+    torch.testing.assert_close(seen[1], torch.full((64, 1), float(expected)), rtol=1e-5, atol=0)
+
+
+def test_the_learning_rate_falls_linearly_to_zero_over_the_run():
+    ppo = _cleanrl_ppo()           # 256 steps, 64 per batch
+    lrs = []
+    for _ in range(4):
+        ppo.update(_continuous_batch())
+        lrs.append(ppo.optimizer.param_groups[0]["lr"])
+    assert lrs == [3e-4 * f for f in (1.0, 0.75, 0.5, 0.25)]

@@ -30,8 +30,10 @@ MANIPULATION = ("robosuite", "metaworld", "kitchen", "obstructed")
 TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
 SMOKE_TASKS = ([t for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
                + ["dmc/cartpole_swingup task.obs=fixed"])
+# CleanRL's presets are options of sac.py and ppo.py: one task each, not every task again.
+PRESETS = {"sac_cleanrl": "ur10/reach_continuous", "ppo_cleanrl": "dmc/cartpole_swingup"}
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
-         if _can_act(task, algo)]
+         if algo not in PRESETS and _can_act(task, algo)] + [(t, a) for a, t in PRESETS.items()]
 # The manipulation suites' E2E baselines on every task (PSL appendix §E): SAC from state, DrQ-v2
 # from the wrist and fixed cameras; every other algorithm on one task of each suite.
 # Episodes of 50 steps keep their evaluations at smoke length.
@@ -41,7 +43,8 @@ PAIRS += [(f"{task} task.horizon=50 task.obs=wrist+fixed", "drqv2") for task in 
           if task.startswith(MANIPULATION)]
 PAIRS += [(f"{task} task.horizon=50", algo)
           for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3", "obstructed/push")
-          for algo in options("algo") if algo not in ("sac", "drqv2") and _can_act(task, algo)]
+          for algo in options("algo")
+          if algo not in ("sac", "drqv2", *PRESETS) and _can_act(task, algo)]
 # PSL's env under its learners: SAC on the local state, DrQ-v2 on the wrist camera (PSL's own).
 PAIRS += [("robosuite/lift task.method=psl task.obs=local_state", "sac"),
           ("metaworld/assembly task.method=psl task.obs=wrist", "drqv2")]

@@ -16,3 +16,10 @@ minibatch_size: 64
 max_grad_norm: 0.5
 obs_norm: false              # standardise observations by running statistics (see algos/ppo.py)
 reward_clip: null            # learn from rewards clipped to [-c, c] (see algos/ppo.py)
+# CleanRL's variant sets these (conf/algo/ppo_cleanrl.yaml); the values here change nothing
+init: default                # default (PyTorch's) | orthogonal (gains sqrt 2, 0.01, 1)
+log_std: state_dependent     # state_dependent (a head output) | state_independent (a parameter)
+clip_value: null             # clip the value prediction's change to +-c in its loss
+anneal_lr_steps: null        # env steps over which lr falls linearly to 0
+reward_norm: false           # rewards over the running std of the discounted return, clip 10
+adam_eps: 1.0e-8
