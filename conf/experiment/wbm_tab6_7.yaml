@@ -25,10 +25,11 @@ hydra:
     params:
       algo: ppo
 
-# Position control, the thesis's main result, on 3 seeds; velocity control on one (2 cores).
+# 3 seeds of each (the thesis averages 5; a position-control run is ~1 h on one core here).
+# Table VI is the thesis's training average; these records' final evaluations stand beside it
+# as not_comparable (train.csv's episode_return, its protocol, is logged from the next rerun on).
 sweeps:
-  - {task: kelo/manipulation, seed: "0,1,2"}
-  - {task: kelo/manipulation_velocity, seed: 0}
+  - {task: "kelo/manipulation,kelo/manipulation_velocity", seed: "0,1,2"}
 
 # One table file per thesis table (results/tables/<file>.{csv,md}), beside the experiment's own.
 table_files:

@@ -23,13 +23,16 @@ hydra:
   sweeper:
     params:
       task: kelo/whole_body
-      seed: 0,1
+      seed: 0,1,2
 
+# 3 seeds each. The committed HRL-pretrained records are seeds 0 and 1 (the low levels' runs, with
+# their checkpoints, are needed to add seed 2), and predate the arrival rule: their path length
+# averages every episode, not only those that reached.
 sweeps:
   - {algo: hrl_pretrained,
      algo.nav_run: "results/runs/wbm_tab4_5/kelo/navigation/ppo/seed_${seed}",
      algo.man_run: "results/runs/wbm_tab6_7/kelo/manipulation/ppo/seed_${seed}"}
-  - {algo: "hrl_joint,ppo", seed: 0}   # from scratch, hierarchical and flat: one seed each (2 cores)
+  - {algo: "hrl_joint,ppo"}   # from scratch, hierarchical and flat
 
 # Table VIII is each level's average training return (train.csv's high_return, nav_return,
 # man_return: the mean over the last 10% of training); Table IX the final evaluation from 2.5 m.
@@ -47,6 +50,7 @@ table:
   - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent navigation, metric: nav_return, from: train,
      paper: {source: wbm_thesis, table: VIII, method: HRL navigation (multi-agent), task: whole-body, metric: average_return}}
   - {task: kelo/whole_body, algo: hrl_pretrained, label: HRL-pretrained, metric: ee_trajectory_length,
+     note: "over every episode: these records predate the arrival rule",
      paper: {source: wbm_thesis, table: IX, method: HRL-pretrained, task: whole-body, metric: trajectory_length_m}}
   - {task: kelo/whole_body, algo: hrl_joint, label: HRL-multiagent, metric: ee_trajectory_length,
      paper: {source: wbm_thesis, table: IX, method: HRL-multiagent, task: whole-body, metric: trajectory_length_m}}
