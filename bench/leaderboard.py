@@ -32,11 +32,17 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
     experiment and config: a variant (e.g. algo.lr=1e-4) is its own row, and two experiments
     that ran the same config are two rows, not one with doubled seeds."""
     paper_table, tables, rows = load_paper_table(), experiment_tables(), []
+    # runs outside a declared experiment (the demo, a user's own sweep) stand beside every
+    # table row that speaks for their task, algo and variant
+    every_spec = list({repr(spec): spec for specs in tables.values() for spec in specs}.values())
     runs = runs.assign(experiment=runs.experiment.fillna(""))
     for experiment, ran in runs.groupby("experiment", sort=True):
         covered = set()
-        for spec in tables.get(experiment, []):
-            rows.append({"experiment": experiment, **compare(ran, spec, paper_table)})
+        for spec in tables.get(experiment, every_spec):
+            row = compare(ran, spec, paper_table)
+            if experiment not in tables and not row["n_seeds"]:
+                continue   # a row of a config this ad-hoc sweep did not run
+            rows.append({"experiment": experiment, **row})
             for variant in runs_for_row(ran, spec).variant.unique():
                 covered.add((spec["task"], spec["algo"], variant, spec["metric"]))
         for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"], sort=True):

@@ -195,3 +195,13 @@ def test_a_reference_without_a_spread_is_a_point():
                      "task": "reach", "metric": "steps_to_target"}, load_paper_table())
     assert ref.value == 3 and ref.interval is None and ref.protocol == "final evaluation"
     assert ref.frames is None   # the thesis counts episodes there, not steps
+
+
+def test_runs_outside_an_experiment_stand_beside_the_rows_of_their_config(tmp_path):
+    """`make demo`'s one run (experiment "demo") gets the thesis's value, and one seed's verdict."""
+    write_run(tmp_path, "demo", "ur10/reach_fixed", "dqn", 0, {"steps_to_target": 4.0},
+              goals={"steps_to_target": "min"})
+    board = leaderboard.leaderboard(load_runs(tmp_path))
+    row = board_row(board, metric="steps_to_target")
+    assert row.paper_value == 3 and row.verdict == "indicative"
+    assert len(board) == 1    # no rows for the configs the demo did not run
