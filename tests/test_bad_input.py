@@ -25,7 +25,7 @@ CASES = {
     "task=dmc/base task.name=cartpole_spin": "unknown DMC task 'cartpole_spin'; valid: "
         + ", ".join(sorted(__import__("tasks.dmc").dmc.TASKS)),
     "algo=dqn num_envs=2":
-        "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_linear, random, sac",
+        "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_cleanrl, ppo_linear, random, sac, sac_cleanrl",
     "task=kelo/navigation task.base_control=wheels":
         "task.base_control='wheels' is not one of passive, active4, active8",
     "task=kelo/manipulation task.base_control=active8":
@@ -37,7 +37,7 @@ CASES = {
         "algo=hrl_joint cannot run task=kelo/navigation: it needs a task with levels: "
         "per-level observations, rewards and actions (obs_high, obs_nav, obs_man, reward_nav, "
         "reward_man, action_nav, action_man, level missing); valid algos for this task: "
-        "ppo, ppo_linear, random, sac",
+        "ppo, ppo_cleanrl, ppo_linear, random, sac, sac_cleanrl",
     "task=robosuite/base task.name=lift_cube": "unknown robosuite task 'lift_cube'; valid: "
         + ", ".join(__import__("tasks.robosuite").robosuite.TASKS),
     "task=metaworld/base task.name=assembley": "unknown Meta-World task 'assembley'; valid: "
@@ -76,7 +76,7 @@ CASES = {
     "task=robosuite/lift algo=saycan":
         ("algo=saycan cannot run task=robosuite/lift: it scripts skills over PSL's estimates; "
          "run it with task.method=psl (and plan.prompt=skills); valid algos for this task: "
-         "ppo, ppo_linear, random, sac"),
+         "ppo, ppo_cleanrl, ppo_linear, random, sac, sac_cleanrl"),
     "task=gym/base task.env_id=HalfCheetah-v9": "unknown gymnasium env 'HalfCheetah-v9'; valid "
         "MuJoCo ids: " + ", ".join(__import__("tasks.gym").gym.mujoco_env_ids()),
 }
@@ -95,7 +95,7 @@ def test_algorithm_that_cannot_act_in_the_task(tmp_path, algo, reason):
     assert result.returncode == 2
     assert result.stderr.strip().splitlines() == [
         (f"error: algo={algo} cannot run task=ur10/reach_continuous: {reason}; "
-         "valid algos for this task: ppo, ppo_linear, random, sac")]
+         "valid algos for this task: ppo, ppo_cleanrl, ppo_linear, random, sac, sac_cleanrl")]
     assert not run_dir.exists()
 
 
