@@ -20,7 +20,7 @@ from bench.reference import (
     experiment_tables,
     load_paper_table,
 )
-from bench.stats import COUNTER_KEYS, load_runs, runs_for_row
+from bench.stats import COUNTER_KEYS, load_runs, records_line, runs_for_row
 
 COLUMNS = ["experiment", *TABLE_COLUMNS, "episodes", "wall_s"]
 
@@ -89,7 +89,8 @@ def main(argv=None) -> int:
         print(f"error: no records folder {', '.join(missing)}; pass --records DIR with run folders",
               file=sys.stderr)
         return 2
-    runs = pd.concat([load_runs(p) for p in args.records], ignore_index=True)
+    parts = [load_runs(p) for p in args.records]
+    runs = pd.concat(parts, ignore_index=True)
     if runs.empty:
         print(f"error: no run records (summary.json) under {', '.join(map(str, args.records))}",
               file=sys.stderr)
@@ -102,7 +103,10 @@ def main(argv=None) -> int:
             brief = shown[["task", "algo", "variant", "metric", "n_seeds", "iqm", "ci_low",
                            "ci_high", "paper_value", "budget_fraction", "verdict"]]
             print(brief.to_string(index=False))
-    print(f"leaderboard: {len(board)} rows from {len(runs)} runs -> {args.out}")
+    runs.attrs.update(read=sum(r.attrs.get("read", 0) for r in parts),
+                      skipped=sum(r.attrs.get("skipped", 0) for r in parts))
+    print(f"leaderboard: {len(board)} rows from {len(runs)} runs -> {args.out} "
+          f"({records_line(runs)})")
     return 0
 
 

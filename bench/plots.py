@@ -21,7 +21,7 @@ from bench.reference import (
     load_paper_table,
     official_curve,
 )
-from bench.stats import curve_estimates, load_curves, load_runs
+from bench.stats import curve_estimates, load_curves, load_runs, read_table, records_line
 
 
 def _slug(text: str) -> str:
@@ -39,9 +39,14 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     # Interrupted runs (to be resumed) are curves too, up to where they stopped.
     drawn = runs[runs.status.isin(["completed", "interrupted"])]
     for (experiment, task), group in drawn.groupby(["experiment", "task"]):
-        first_eval = pd.read_csv(Path(group.run_dir.iloc[0]) / "eval.csv")
+        readable = [(d, t) for d in group.run_dir
+                    if (t := read_table(Path(d) / "eval.csv")) is not None and len(t)]
+        if not readable:
+            continue
+        group = group[group.run_dir.isin([d for d, _ in readable])]
+        first_eval = readable[0][1]
         metrics = [group.final_metric.iloc[0]]
-        if first_eval.success_rate.notna().any():  # tasks without a success notion log NaN
+        if first_eval.get("success_rate", pd.Series(dtype=float)).notna().any():  # NaN: no notion
             metrics.append("success_rate")
         if metrics[0] == "success_rate":   # scored by success (manipulation): the return beside it
             metrics[1:] = ["return_mean"]
@@ -141,7 +146,9 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
         axes = fig.subplots(1, len(algos), squeeze=False)
         for ax, algo in zip(axes[0], algos):
             run = group[group.algo == algo].sort_values("seed").iloc[0]
-            paths = pd.read_csv(Path(run.run_dir) / TRAJECTORIES)
+            paths = read_table(Path(run.run_dir) / TRAJECTORIES)
+            if paths is None or paths.empty:
+                continue
             navigation = task.split("/", 1)[1].startswith("navigation")
             for (episode, case), path in paths.groupby(["episode", "case"], dropna=False):
                 name = case if isinstance(case, str) else f"episode {episode}"
@@ -183,6 +190,7 @@ def main(argv=None) -> int:
                + trajectory_plots(runs, args.out))
     for path in written:
         print(f"wrote {path}")
+    print(f"plots: {len(written)} figures; {records_line(runs)}")
     return 0
 
 

@@ -6,6 +6,7 @@ summary.json as `final_metrics`. Everything here reads that, never eval.csv's la
 from __future__ import annotations
 
 import json
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -85,11 +86,51 @@ def verdict(goal: str, paper: float | None, ci: tuple[float, float] | None, n: i
     return "better" if (low > ref_high) == (goal == "max") else "worse"
 
 
+_WARNED: set[str] = set()
+
+
+def _skip(path: Path, reason: str) -> None:
+    """One warning line per damaged file, however often it is read."""
+    if str(path) not in _WARNED:
+        _WARNED.add(str(path))
+        print(f"warning: skipped {path}: {reason}", file=sys.stderr)
+
+
+def read_table(path: Path) -> pd.DataFrame | None:
+    """A record's eval.csv / train.csv, or None when it is missing, empty or unreadable (one
+    warning line for a damaged one): one bad file in a sweep must not cost the reader the rest."""
+    path = Path(path)
+    if not path.exists():
+        return None
+    try:
+        return pd.read_csv(path)
+    except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as error:
+        _skip(path, f"{type(error).__name__}: {str(error).splitlines()[0]}")
+        return None
+
+
+def _summary(path: Path) -> dict | None:
+    try:
+        summary = json.loads(path.read_text())
+        missing = [key for key in ("task", "algo", "seed", "status") if key not in summary]
+    except (json.JSONDecodeError, UnicodeDecodeError, TypeError) as error:
+        _skip(path, f"{type(error).__name__}: {error}")
+        return None
+    if missing:
+        _skip(path, f"no {', '.join(missing)}")
+        return None
+    return summary
+
+
 def load_runs(root: Path) -> pd.DataFrame:
-    """One row per run folder under `root` (any depth): identity, status and final metrics."""
-    rows = []
+    """One row per run folder under `root` (any depth): identity, status and final metrics.
+    Damaged summaries are skipped with a warning line each; `attrs` counts read and skipped."""
+    rows, skipped = [], 0
     for summary_path in sorted(Path(root).rglob("summary.json")):
-        summary = json.loads(summary_path.read_text())
+        summary = _summary(summary_path)
+        if summary is None:
+            skipped += 1
+            continue
         rows.append({"run_dir": str(summary_path.parent), "task": summary["task"],
                      "algo": summary["algo"], "seed": summary["seed"], "status": summary["status"],
                      "experiment": summary.get("experiment"), "budget": summary.get("budget"),
@@ -101,17 +142,24 @@ def load_runs(root: Path) -> pd.DataFrame:
                      "arrival_metrics": summary.get("arrival_metrics", []),
                      "arrived_if": summary.get("arrived_if", "success_rate"),
                      "final_metrics": summary.get("final_metrics", {})})
-    return pd.DataFrame(rows, columns=["run_dir", "task", "algo", "seed", "status", "experiment",
+    runs = pd.DataFrame(rows, columns=["run_dir", "task", "algo", "seed", "status", "experiment",
                                        "budget", "variant", "env_steps", "wall_s", "frames",
                                        "final_metric", "metric_goals", "arrival_metrics",
                                        "arrived_if", "final_metrics"])
+    runs.attrs.update(read=len(rows), skipped=skipped)
+    return runs
+
+
+def records_line(runs: pd.DataFrame) -> str:
+    read, skipped = runs.attrs.get("read", len(runs)), runs.attrs.get("skipped", 0)
+    return f"{read} records read, {skipped} skipped"
 
 
 def load_curves(run_dirs, metric: str, x: str = "env_steps"):
     """(runs x points) matrix of `metric` and the shared `x` axis (env_steps or frames); runs are
     cut to the shortest so that every point has every run."""
-    tables = [pd.read_csv(Path(d) / "eval.csv") for d in run_dirs]
-    tables = [t for t in tables if metric in t.columns and len(t)]
+    tables = [read_table(Path(d) / "eval.csv") for d in run_dirs]
+    tables = [t for t in tables if t is not None and metric in t.columns and len(t)]
     if not tables:
         return None, None
     length = min(len(t) for t in tables)
@@ -141,10 +189,8 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
     if spec.get("from") == "train":
         values = []
         for run_dir in runs[runs.status == "completed"].run_dir:
-            if not (Path(run_dir) / "train.csv").exists():
-                continue
-            curve = pd.read_csv(Path(run_dir) / "train.csv")
-            if metric in curve and len(curve):
+            curve = read_table(Path(run_dir) / "train.csv")
+            if curve is not None and metric in curve and len(curve):
                 tail = curve[curve.env_steps > 0.9 * curve.env_steps.max()][metric].dropna()
                 values += [float(tail.mean())] if len(tail) else []
         return values
@@ -153,7 +199,9 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
                 if metric in f and not np.isnan(f[metric])]
     values = []
     for run_dir in runs[runs.status.isin(["completed", "interrupted"])].run_dir:
-        curve = pd.read_csv(Path(run_dir) / "eval.csv")
+        curve = read_table(Path(run_dir) / "eval.csv")
+        if curve is None or "frames" not in curve:
+            continue
         at = curve[curve.frames == int(spec["frame"])]
         if len(at) and metric in at:
             values.append(float(at[metric].iloc[0]))

@@ -25,7 +25,8 @@ CASES = {
     "task=dmc/base task.name=cartpole_spin": "unknown DMC task 'cartpole_spin'; valid: "
         + ", ".join(sorted(__import__("tasks.dmc").dmc.TASKS)),
     "algo=dqn num_envs=2":
-        "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_cleanrl, ppo_linear, random, sac, sac_cleanrl",
+        "algo=dqn learns from one env; num_envs=2 works with: ppo, ppo_cleanrl, ppo_linear, "
+        "random, sac, sac_cleanrl",
     "task=kelo/navigation task.base_control=wheels":
         "task.base_control='wheels' is not one of passive, active4, active8",
     "task=kelo/manipulation task.base_control=active8":

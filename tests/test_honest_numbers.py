@@ -205,3 +205,26 @@ def test_runs_outside_an_experiment_stand_beside_the_rows_of_their_config(tmp_pa
     row = board_row(board, metric="steps_to_target")
     assert row.paper_value == 3 and row.verdict == "indicative"
     assert len(board) == 1    # no rows for the configs the demo did not run
+
+
+def test_damaged_records_are_skipped_with_one_line_each(tmp_path, capsys):
+    from bench import plots
+    for seed in range(3):
+        navigation_run(tmp_path, "ppo", seed, 5.0 + seed, train_return=20.0)
+    runs_dir = tmp_path / "wbm_tab4_5" / "kelo" / "navigation" / "ppo"
+    truncated = runs_dir / "seed_0" / "summary.json"
+    truncated.write_text(truncated.read_text()[:40])             # a run killed mid-write
+    (runs_dir / "seed_1" / "eval.csv").write_text("")             # an empty table
+    (runs_dir / "seed_2" / "train.csv").write_bytes(b"\x89PNG\x00\xff\xfe" * 20)   # not text
+    out = tmp_path / "leaderboard.csv"
+    assert leaderboard.main(["--records", str(tmp_path / "wbm_tab4_5"), "--out", str(out)]) == 0
+    assert plots.main(["--records", str(tmp_path / "wbm_tab4_5"),
+                       "--out", str(tmp_path / "plots")]) == 0
+    err = capsys.readouterr()
+    warnings = [line for line in err.err.splitlines() if line.startswith("warning: skipped")]
+    assert len(warnings) == 3 and all(str(tmp_path) in line for line in warnings)
+    assert "2 records read, 1 skipped" in err.out
+    board = pd.read_csv(out)
+    assert board_row(board, algo="ppo", metric="time_to_goal@g5_0").n_seeds == 2   # whole ones
+    assert board_row(board, task="kelo/navigation", algo="ppo",
+                     metric="episode_return").n_seeds == 1   # one readable train.csv
