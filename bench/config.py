@@ -115,6 +115,9 @@ def validate_command_line(argv: list[str]) -> None:
     for override in overrides:
         key = override.get_key_element()
         values = _sweep_values(override)
+        if key in axes:   # Hydra would silently keep the last one
+            raise ConfigError(f"{key} is given twice ({','.join(axes[key])} and "
+                              f"{','.join(values)}); give it once")
         if key in GROUPS:
             for value in values:
                 if value not in options(key) and not (key == "experiment" and value == "null"):

@@ -39,26 +39,34 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
     for experiment, ran in runs.groupby("experiment", sort=True):
         covered = set()
         for spec in tables.get(experiment, every_spec):
-            row = compare(ran, spec, paper_table)
-            if experiment not in tables and not row["n_seeds"]:
-                continue   # a row of a config this ad-hoc sweep did not run
-            rows.append({"experiment": experiment, **row})
-            for variant in runs_for_row(ran, spec).variant.unique():
+            # one row per config the row's runs come in (a sweep of the whole experiment with
+            # extra overrides, e.g. budget=smoke, is a variant of each of its rows)
+            pool = runs_for_row(ran, spec)
+            for variant in pool.variant.unique() if len(pool) else [spec.get("variant", "")]:
+                row = compare(ran, {**spec, "variant": variant}, paper_table)
+                if experiment not in tables and not row["n_seeds"]:
+                    continue   # a row of a config this ad-hoc sweep did not complete
+                rows.append({"experiment": experiment, **row})
                 covered.add((spec["task"], spec["algo"], variant, spec["metric"]))
         for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"], sort=True):
             done = group[group.status == "completed"]
             finals = pd.DataFrame(list(done.final_metrics))
             metrics = [m for m in finals.columns if m not in COUNTER_KEYS and m != "wall_s"]
-            for metric in metrics or [group.final_metric.iloc[0]]:
+            if done.empty and not any(key[:3] == (task, algo, variant) for key in covered):
+                rows.append({"experiment": experiment, "task": task, "algo": algo,
+                             "label": algo, "variant": variant,
+                             "metric": group.final_metric.dropna().iloc[0]
+                             if group.final_metric.notna().any() else "",
+                             "n_seeds": 0, "n_failed": int(group.status.isin(
+                                 ["failed", "diverged"]).sum()),
+                             "verdict": "not_run", "note": "no completed run"})
+            for metric in metrics:
                 if (task, algo, variant, metric) in covered:
                     continue
                 spec = {"task": task, "algo": algo, "variant": variant, "metric": metric}
                 row = compare(group, spec, paper_table)
-                if row["n_seeds"] == 0 and done.empty:
-                    row.update(verdict="not_run", note="no completed run")
-                elif row["n_seeds"] == 0:
-                    continue   # e.g. success_rate of a task without a success notion
-                rows.append({"experiment": experiment, **row})
+                if row["n_seeds"]:   # none: e.g. success_rate of a task without a success notion
+                    rows.append({"experiment": experiment, **row})
     board = pd.DataFrame(rows, columns=COLUMNS)
     for experiment, ran in runs.groupby("experiment"):   # totals per config, for every row of it
         for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"]):

@@ -124,7 +124,7 @@ class _StopFlag:
     """SIGTERM / SIGINT ask the loop to stop at the next batch boundary, where state is whole."""
 
     def __init__(self):
-        self.requested = False
+        self.requested, self.signal = False, None
 
     def __enter__(self):
         # Signal handlers can only be set from the main thread (a threaded launcher runs jobs
@@ -136,7 +136,7 @@ class _StopFlag:
         return self
 
     def _handle(self, signum, frame):
-        self.requested = True
+        self.requested, self.signal = True, signal.Signals(signum).name
 
     def __exit__(self, *exc):
         for sig, handler in self._previous.items():
@@ -281,9 +281,10 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
                 log_eval()
                 checkpoint(td)
     counters.wall_s = time.perf_counter() - started
+    interrupted_by = {}
     if stop.requested:
         checkpoint(td)
-        status = "interrupted"
+        status, interrupted_by = "interrupted", {"signal": stop.signal}
     else:
         status = "completed"
     final = record.eval_rows[-1] if record.eval_rows else {}
@@ -293,7 +294,7 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
                    arrival_metrics=list(info.arrival_metrics), arrived_if=info.arrived_if,
                    env_steps=counters.env_steps,
                    frames=counters.env_steps * info.action_repeat, episodes=counters.episodes,
-                   updates=counters.updates, wall_s=round(counters.wall_s, 3))
+                   updates=counters.updates, wall_s=round(counters.wall_s, 3), **interrupted_by)
     record.flush_tables()
     record.write_summary(**summary)
     logger.close()

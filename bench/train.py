@@ -1,7 +1,10 @@
 """python -m bench.train [overrides]: one run, or a sweep with -m. See conf/config.yaml."""
 from __future__ import annotations
 
+import fcntl
 import math
+import os
+import signal
 import sys
 from pathlib import Path
 
@@ -59,9 +62,35 @@ def config_changes(old: DictConfig, new: DictConfig, prefix: str = "") -> list[s
 RESOURCE_KEYS = ("progress", "threads", "table", "sweeps")
 
 
+def hold_run_folder(run_dir: Path):
+    """An OS lock on the run folder for the run's life: a second process started on the same
+    folder is refused. The kernel drops the lock when its holder dies, so a killed run's folder
+    resumes. Returns the open lock file (keep it), or None when another live process holds it."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    lock = open(run_dir / ".lock", "a+")  # noqa: SIM115 - held open until the process ends
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        lock.close()
+        return None
+    lock.truncate(0)
+    lock.write(str(os.getpid()))
+    lock.flush()
+    return lock
+
+
 @hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
 def main(cfg: DictConfig) -> None:
     run_dir = Path(HydraConfig.get().runtime.output_dir)
+    multirun = HydraConfig.get().mode == RunMode.MULTIRUN
+    lock = hold_run_folder(run_dir)
+    if lock is None:
+        holder = (run_dir / ".lock").read_text().strip() or "?"
+        print(f"error: {run_dir} is in use by another run (pid {holder}); wait for it to end "
+              "or give another folder", file=sys.stderr)
+        if multirun:
+            return   # the sweep goes on with its other jobs
+        sys.exit(2)
     saved = run_dir / "config.yaml"
     if saved.exists():  # resuming: the folder must hold this very run, not another config's
         changed = [k for k in config_changes(OmegaConf.load(saved), OmegaConf.create(
@@ -71,16 +100,38 @@ def main(cfg: DictConfig) -> None:
                   "pick another name=... or remove that folder", file=sys.stderr)
             sys.exit(2)
     summary = train(cfg, run_dir, variant=HydraConfig.get().job.override_dirname)
+    lock.close()
     print(summary_line(summary, run_dir), flush=True)
-    multirun = HydraConfig.get().mode == RunMode.MULTIRUN
     if summary["status"] in ("failed", "diverged") and not multirun:
         sys.exit(1)  # a sweep goes on past a failed run; a single run reports it in its exit code
+    if summary["status"] == "interrupted" and not multirun:
+        # checkpointed and resumable, but not done: a scheduler must not read it as success
+        sys.exit(128 + signal.Signals[summary.get("signal") or "SIGTERM"].value)
+
+
+def check_output_folders(argv: list[str]) -> None:
+    """The run or sweep folder named on the command line must be creatable and writable before
+    Hydra starts (it would raise from deep inside its launcher)."""
+    for arg in argv:
+        key, _, value = arg.partition("=")
+        if key not in ("hydra.run.dir", "hydra.sweep.dir") or not value:
+            continue
+        folder = Path(value)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            probe = folder / f".write_probe_{os.getpid()}"
+            probe.write_bytes(b"")
+            probe.unlink()
+        except OSError as error:
+            raise ConfigError(f"{key}={value} cannot be used: {error.strerror or error} "
+                              f"({error.filename or folder}); give a writable folder") from None
 
 
 def cli() -> None:
     setup()
     try:
         validate_command_line(sys.argv[1:])
+        check_output_folders(sys.argv[1:])
     except ConfigError as error:
         print(f"error: {error}", file=sys.stderr)
         sys.exit(2)

@@ -1,4 +1,6 @@
 """Bad input: one clear line naming the valid choices, exit code 2, no traceback, no run folder."""
+from pathlib import Path
+
 import pytest
 
 from bench.config import options
@@ -11,6 +13,7 @@ CASES = {
         "ppo_linear, qlearning, random, sac, sac_cleanrl, saycan",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
+    "seed=1 seed=2": "seed is given twice (1 and 2); give it once",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
     "task.obs=pixels": "task ur10/reach_fixed has no obs mode 'pixels'; valid: state",
     "task.control=joystick":
@@ -142,3 +145,14 @@ def test_incompatible_algorithm_is_rejected():
     assert algos.module("sac").incompatibility(obs, continuous) is None
     assert "continuous" in algos.module("sac").incompatibility(obs, Categorical(4))
     assert algos.module("ppo").incompatibility(obs, Categorical(4)) is None
+
+
+@pytest.mark.parametrize("where", ["under_a_file", "under_proc"])
+def test_an_unusable_run_folder_is_one_line_and_exit_2(tmp_path, where):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    folder = blocker / "run" if where == "under_a_file" else Path("/proc/reprobench_run")
+    result = run_cli("bench.train", "budget=smoke", f"hydra.run.dir={folder}")
+    assert result.returncode == 2 and "Traceback" not in result.stdout + result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: hydra.run.dir={folder} cannot be used")

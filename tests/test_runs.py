@@ -176,9 +176,42 @@ def test_interrupted_run_is_recorded_and_resumes(tmp_path):
     time.sleep(1.0)
     process.send_signal(signal.SIGTERM)
     process.communicate(timeout=120)
+    assert process.returncode == 128 + signal.SIGTERM   # checkpointed, but not a success
     summary = json.loads((run / "summary.json").read_text())
-    assert summary["status"] == "interrupted"
+    assert summary["status"] == "interrupted" and summary["signal"] == "SIGTERM"
     assert 0 < summary["env_steps"] < 200000
+
+
+def test_one_process_per_run_folder_and_a_killed_holder_does_not_block_its_resume(tmp_path):
+    run = tmp_path / "run"
+    overrides = ["algo=qlearning", "budget=smoke", "budget.total_steps=200000",
+                 "budget.eval_every=1000", "progress=false", f"hydra.run.dir={run}"]
+    first = subprocess.Popen([sys.executable, "-m", "bench.train", *overrides], cwd=ROOT,
+                             env={**os.environ, "PYTHONPATH": str(ROOT)},
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    while time.time() < deadline and not (run / "eval.csv").exists():
+        time.sleep(0.05)
+    second = run_cli("bench.train", *overrides)
+    assert second.returncode == 2
+    assert second.stderr.strip() == (f"error: {run} is in use by another run (pid {first.pid}); "
+                                     "wait for it to end or give another folder")
+    assert first.poll() is None                       # the holder runs on, untouched
+    first.send_signal(signal.SIGKILL)
+    first.wait()
+    # the kernel freed the dead holder's lock: the same command resumes the run (stopped here
+    # by SIGTERM once it is under way: interrupted, not refused)
+    resumed = subprocess.Popen([sys.executable, "-m", "bench.train", *overrides], cwd=ROOT,
+                               env={**os.environ, "PYTHONPATH": str(ROOT)},
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    lock = run / ".lock"
+    while time.time() < deadline and lock.read_text().strip() != str(resumed.pid):
+        time.sleep(0.05)
+    time.sleep(1.0)
+    resumed.send_signal(signal.SIGTERM)
+    _, err = resumed.communicate(timeout=120)
+    assert resumed.returncode == 128 + signal.SIGTERM, err[-2000:]
+    assert json.loads((run / "summary.json").read_text())["status"] == "interrupted"
 
 
 def test_failed_run_in_a_sweep_is_recorded_and_the_sweep_goes_on(tmp_path):
@@ -202,7 +235,8 @@ def test_failed_run_in_a_sweep_is_recorded_and_the_sweep_goes_on(tmp_path):
     # the two runs differ in config, so each is its own row: the failed one counts as a failure
     failed_row = rows[rows.variant.str.contains("no_such_shaping")]
     assert failed_row.n_failed.tolist() == [1] and failed_row.n_seeds.tolist() == [0]
-    assert failed_row.verdict.tolist() == ["no_completed_runs"]
+    assert failed_row.verdict.tolist() == ["not_run"]
+    assert failed_row.note.tolist() == ["no completed run"]
     completed_rows = rows[~rows.variant.str.contains("no_such_shaping")]
     assert (completed_rows.n_seeds == 1).all() and (completed_rows.n_failed == 0).all()
 
