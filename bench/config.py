@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import gc
 import itertools
+import math
+import re
 from pathlib import Path
 
 from hydra import compose, initialize_config_dir
@@ -38,6 +40,67 @@ def _as_int(value, what: str, minimum: int) -> int:
     if value < minimum:
         raise ConfigError(f"{what} must be an integer >= {minimum}, got {value}")
     return value
+
+
+# The settings of every algorithm (and of each level of a hierarchy), checked before a run starts:
+# key -> (type, lowest, highest, what is valid). `lowest`/`highest` are (value, inclusive) or
+# None; a type ending in "?" also takes null. One table, since the algorithms share names.
+_POSITIVE = ("float", (0, False), None, "> 0")
+_UNIT = ("float", (0, False), (1, True), "in (0, 1]")
+_PROBABILITY = ("float", (0, True), (1, True), "in [0, 1]")
+_COUNT = ("int", (1, True), None, ">= 1")
+_NATURAL = ("int", (0, True), None, ">= 0")
+_NON_NEGATIVE = ("float", (0, True), None, ">= 0")
+ALGO_RULES = {
+    "lr": _POSITIVE, "q_lr": ("float?", *_POSITIVE[1:]), "alpha_lr": ("float?", *_POSITIVE[1:]),
+    "adam_eps": _POSITIVE, "gamma": _UNIT, "tau": _UNIT, "critic_target_tau": _UNIT,
+    "target_update": _POSITIVE, "alpha": _UNIT, "alpha_init": _POSITIVE,
+    "eps_init": _PROBABILITY, "eps_min": _PROBABILITY, "eps_decay": _UNIT,
+    "gae_lambda": _PROBABILITY, "clip_epsilon": _POSITIVE, "entropy_coeff": _NON_NEGATIVE,
+    "value_coeff": _NON_NEGATIVE, "max_grad_norm": _POSITIVE,
+    "grad_clip": ("float?", *_POSITIVE[1:]),
+    "updates_per_step": _POSITIVE, "stddev_clip": _POSITIVE,
+    "reward_clip": ("float?", *_POSITIVE[1:]), "clip_value": ("float?", *_POSITIVE[1:]),
+    "batch_size": _COUNT, "minibatch_size": _COUNT, "frames_per_batch": _COUNT,
+    "buffer_size": _COUNT, "epochs": _COUNT, "nstep": _COUNT, "hidden_dim": _COUNT,
+    "feature_dim": _COUNT, "update_every_steps": _COUNT, "policy_frequency": _COUNT,
+    "n_low": _COUNT, "anneal_lr_steps": ("int?", *_COUNT[1:]),
+    "learning_starts": _NATURAL, "learning_starts_batches": _NATURAL,
+    "num_seed_frames": _NATURAL, "num_expl_steps": _NATURAL, "augment_pad": _NATURAL,
+    "hidden": ("ints", (1, True), None, "a list of integers >= 1"),
+}
+
+
+def _check_value(where: str, value, rule) -> None:
+    kind, lowest, highest, valid = rule
+    if value is None and kind.endswith("?"):
+        return
+    if kind == "ints":
+        if not OmegaConf.is_list(value) and not isinstance(value, list | tuple) or not value \
+                or not all(isinstance(v, int) and not isinstance(v, bool) and v >= 1
+                           for v in value):
+            raise ConfigError(f"{where} must be {valid}, got {value!r}")
+        return
+    number_types = (int,) if kind.startswith("int") else (int, float)
+    ok = isinstance(value, number_types) and not isinstance(value, bool) \
+        and math.isfinite(value)   # NaN and inf are never valid settings
+    if ok and lowest is not None:
+        ok = value >= lowest[0] if lowest[1] else value > lowest[0]
+    if ok and highest is not None:
+        ok = value <= highest[0] if highest[1] else value < highest[0]
+    if not ok:
+        what = "an integer" if kind.startswith("int") else "a number"
+        raise ConfigError(f"{where} must be {what} {valid}"
+                          + (" (or null)" if kind.endswith("?") else "") + f", got {value!r}")
+
+
+def check_algo_settings(algo_cfg, prefix: str = "algo") -> None:
+    """Types and ranges of every known setting, here and in each level (`high`, `low`)."""
+    for key, value in algo_cfg.items():
+        if key in ALGO_RULES:
+            _check_value(f"{prefix}.{key}", value, ALGO_RULES[key])
+        elif OmegaConf.is_dict(value) and key in ("high", "low"):
+            check_algo_settings(value, f"{prefix}.{key}")
 
 
 _spec_cache: dict[str, tuple] = {}
@@ -71,6 +134,9 @@ def validate(cfg: DictConfig) -> None:
         num_envs = _as_int(cfg.num_envs, "num_envs", 1)
         for key in POSITIVE_BUDGET_KEYS:
             _as_int(cfg.budget[key], f"budget.{key}", 1)
+        check_algo_settings(cfg.algo)
+        if cfg.task.get("obs", "state") != "state" and "image_size" in cfg.task:
+            _as_int(cfg.task.image_size, "task.image_size", 16)   # DrQ-v2's shift needs room
         tasks.check(cfg.task)
         algo_module = algos.module(cfg.algo.name)
         if hasattr(algo_module, "check"):
@@ -129,6 +195,16 @@ def validate_command_line(argv: list[str]) -> None:
             first = compose("config", overrides=base, return_hydra_config=True)
         except (HydraException, OmegaConfBaseException) as error:
             message = str(error).splitlines()[0]
+            unknown = re.match(r"Could not override '((\w+)\.[\w.]+)'", message)
+            if unknown and unknown.group(2) in ("algo", "task", "budget"):
+                key, group = unknown.groups()
+                rest = [o for o in base if not o.startswith(f"{key}=")]
+                known = compose("config", overrides=rest)[group]
+                parent = OmegaConf.select(known, key.split(".", 1)[1].rpartition(".")[0]) \
+                    if "." in key.split(".", 1)[1] else known
+                valid = sorted(parent) if OmegaConf.is_dict(parent) else []
+                message = (f"unknown key {key}; valid keys here: {', '.join(valid)} "
+                           f"(add a new one with +{key}=...)")
             for plugin, extra in (("submitit", "slurm"), ("ray", "ray")):
                 if f"hydra/launcher/{plugin}" in message:
                     message += f" (install it with: pip install -e '.[{extra}]')"

@@ -14,6 +14,25 @@ CASES = {
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "seed=1 seed=2": "seed is given twice (1 and 2); give it once",
+    # algorithm settings: types and ranges, before anything is written
+    "algo.lr=-0.1": "algo.lr must be a number > 0, got -0.1",
+    "algo.lr=abc": "algo.lr must be a number > 0, got 'abc'",
+    "algo.lr=nan": "algo.lr must be a number > 0, got nan",
+    "algo.lr=inf": "algo.lr must be a number > 0, got inf",
+    "algo.batch_size=0": "algo.batch_size must be an integer >= 1, got 0",
+    "algo.batch_size=-5": "algo.batch_size must be an integer >= 1, got -5",
+    "algo.hidden=abc": "algo.hidden must be a list of integers >= 1, got 'abc'",
+    "algo.gamma=1.5": "algo.gamma must be a number in (0, 1], got 1.5",
+    "algo.gamma=-1": "algo.gamma must be a number in (0, 1], got -1",
+    "algo.eps_decay=2": "algo.eps_decay must be a number in (0, 1], got 2",
+    "task=dmc/cartpole_balance task.obs=fixed algo=drqv2 task.image_size=0":
+        "task.image_size must be an integer >= 16, got 0",
+    "algo=hrl_joint task=kelo/whole_body algo.high.lr=0":
+        "algo.high.lr must be a number > 0, got 0",
+    "algo.lr_typo=1":
+        "unknown key algo.lr_typo; valid keys here: batch_size, buffer_size, double_dqn, "
+        "eps_decay, eps_init, eps_min, gamma, grad_clip, hidden, learning_starts_batches, lr, "
+        "name, target_update, updates_per_step (add a new one with +algo.lr_typo=...)",
     "budget.total_steps=-5": "budget.total_steps must be an integer >= 1, got -5",
     "task.obs=pixels": "task ur10/reach_fixed has no obs mode 'pixels'; valid: state",
     "task.control=joystick":
