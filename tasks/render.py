@@ -11,11 +11,31 @@ either profile (though not the same pixels: train and evaluate under one profile
 from __future__ import annotations
 
 import atexit
+import os
 
 import mujoco
 import numpy as np
 
 PROFILES = ("default", "fast")
+
+
+class RenderError(RuntimeError):
+    """The offscreen renderer could not open: one line, with the cause and what to try."""
+
+
+def open_renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
+    """A mujoco.Renderer, or a RenderError naming the GL backend and what to try: an offscreen
+    context that fails to open otherwise surfaces as an AttributeError from its destructor."""
+    try:
+        return mujoco.Renderer(model, size, size)
+    except Exception as error:  # noqa: BLE001 - GL backends fail in backend-specific ways
+        backend = os.environ.get("MUJOCO_GL", "unset")
+        cause = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise RenderError(
+            f"the offscreen renderer did not open under MUJOCO_GL={backend} ({cause}); try "
+            "MUJOCO_GL=egl (an EGL driver: a GPU's, or Mesa's llvmpipe), MUJOCO_GL=osmesa "
+            "(software), or fewer parallel jobs if memory is short; rerun the same command to "
+            "resume from the last checkpoint") from None
 
 # Scene flags `fast` turns off at render time (mjtRndFlag names, as dm_control's
 # render_flag_overrides takes them).
@@ -61,13 +81,13 @@ class Cameras:
         self.size, self.profile = size, profile
         self.ids = {name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name)
                     for name in names}
-        self._rgb = mujoco.Renderer(model, size, size)
+        self._rgb = open_renderer(model, size)
         self._depth = self._segmentation = None
         if depth:
-            self._depth = mujoco.Renderer(model, size, size)
+            self._depth = open_renderer(model, size)
             self._depth.enable_depth_rendering()
         if segmentation:
-            self._segmentation = mujoco.Renderer(model, size, size)
+            self._segmentation = open_renderer(model, size)
             self._segmentation.enable_segmentation_rendering()
         self._options = {name: mujoco.MjvOption() for name in names}
         if profile == "fast":

@@ -175,3 +175,22 @@ def test_an_unusable_run_folder_is_one_line_and_exit_2(tmp_path, where):
     assert result.returncode == 2 and "Traceback" not in result.stdout + result.stderr
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"error: hydra.run.dir={folder} cannot be used")
+
+
+def test_a_renderer_that_cannot_open_names_the_gl_backend_and_what_to_try(monkeypatch):
+    import mujoco
+
+    from tasks import render
+
+    def no_context(*args, **kwargs):
+        raise RuntimeError("gladLoadGL error\nmore detail")
+
+    monkeypatch.setattr(render.mujoco, "Renderer", no_context)
+    monkeypatch.setenv("MUJOCO_GL", "egl")
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><camera name='c'/><geom size='.1'/></worldbody></mujoco>")
+    with pytest.raises(render.RenderError) as raised:
+        render.Cameras(model, mujoco.MjData(model), ["c"], 32, "fast")
+    message = str(raised.value)
+    assert "\n" not in message and "MUJOCO_GL=egl (gladLoadGL error)" in message
+    assert "MUJOCO_GL=osmesa" in message and "resume" in message
