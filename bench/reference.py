@@ -163,4 +163,6 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
            "verdict": verdict(goal, ref.value if ref else None, est.iqm_ci if est else None,
                               len(values), ref.interval if ref else None, comparable),
            "note": spec.get("note", "")}
+    if not values and row["arrival"] == 0.0:
+        row["note"] = row["note"] or "no episode arrived: no value to compare"
     return row

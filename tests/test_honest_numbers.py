@@ -182,8 +182,7 @@ def test_every_paper_value_in_a_table_is_in_the_leaderboard():
                    board.protocol, board.paper_value.round(6)))
     for table in (root / "tables").glob("*.csv"):
         rows = pd.read_csv(table)
-        if "protocol" not in rows:    # PSL Sequencing's own report, not a comparison table
-            continue
+        assert "protocol" in rows, f"{table.name} is not a table of bench.reference.compare rows"
         for r in rows[rows.paper_value.notna()].itertuples():
             variant = r.variant if isinstance(r.variant, str) else ""
             assert (r.task, r.algo, variant, r.metric, r.protocol,

@@ -102,7 +102,7 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
         assert train(tmp_path / name, *overrides).returncode == 0
     pd.testing.assert_frame_equal(_eval_without_wall(tmp_path / "a"),
                                   _eval_without_wall(tmp_path / "b"))
-    other = train(tmp_path / "c", *overrides, "seed=1")
+    other = train(tmp_path / "c", *[o for o in overrides if not o.startswith("seed=")], "seed=1")
     assert other.returncode == 0
     assert not _eval_without_wall(tmp_path / "c").equals(_eval_without_wall(tmp_path / "a")) or \
         algo == "qlearning"  # an untrained greedy table can score identically across seeds
@@ -133,11 +133,12 @@ RESUMABLE = {
 
 @pytest.mark.parametrize("algo", list(RESUMABLE))
 def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
-    overrides = [*RESUMABLE[algo], "budget=smoke", "progress=false"]
+    overrides = [*RESUMABLE[algo], "budget=smoke"]
     assert train(tmp_path / "whole", *overrides).returncode == 0
 
     killed = tmp_path / "killed"
-    command = [sys.executable, "-m", "bench.train", *overrides, f"hydra.run.dir={killed}"]
+    command = [sys.executable, "-m", "bench.train", *overrides, "progress=false",
+               f"hydra.run.dir={killed}"]
     process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 300

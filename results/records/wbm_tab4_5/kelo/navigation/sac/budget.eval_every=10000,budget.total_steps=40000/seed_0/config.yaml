@@ -91,6 +91,10 @@ task:
     goal_reward: 20.0
     look_ahead: 10.0
     wander_penalty: -20.0
+  arrival_metrics:
+  - peak_deviation
+  - time_to_goal
+  - trajectory_length
   budgets:
     smoke:
       total_steps: 300
@@ -134,14 +138,57 @@ name: wbm_tab4_5
 seed: 0
 threads: 1
 num_envs: 1
-progress: false
+progress: true
+plan:
+  source: cached
+  prompt: stages
+  corrupt: null
+  llm:
+    url: https://api.openai.com/v1
+    model: gpt-4
+    api_key_env: OPENAI_API_KEY
+    timeout_s: 60
+    cache_dir: results/plans
+seq:
+  mode: teleport
+  planner: bitstar
+  max_checks: 20000
+  camera_size: 128
+  margin: 0.01
+  approach_height: 0.08
+  place_height: 0.08
+  standoff: 0.08
+  back_off:
+  - 1.0
+  - 1.5
+  - 2.0
+  waypoint_step: 0.1
+  steps_per_waypoint: 10
+  waypoint_tolerance: 0.01
+psl:
+  stage_horizon: 25
+  lift: 0.02
+  cage_margin: 0.01
+  cage_points: 5
+  place_radius: 0.05
+  place_height: 0.08
+  push_distance: 0.05
+  slide_distance: 0.1
+  turn_angle: 0.3
+  metrics:
+  - stages_reached
+  - stages_completed
+  - seq_failed
+  - seq_steps
+  - learner_steps
+  - seq_contacts
 sweeps:
 - task: kelo/navigation
   algo: ppo,ppo_linear
   seed: 0,1,2,3,4
 - task: kelo/navigation_active4,kelo/navigation_active8
   algo: ppo,ppo_linear
-  seed: 0,1
+  seed: 0
 - task: kelo/navigation
   algo: sac
   budget.total_steps: 40000
