@@ -51,16 +51,17 @@ _PROBABILITY = ("float", (0, True), (1, True), "in [0, 1]")
 _COUNT = ("int", (1, True), None, ">= 1")
 _NATURAL = ("int", (0, True), None, ">= 0")
 _NON_NEGATIVE = ("float", (0, True), None, ">= 0")
+_OPTIONAL_POSITIVE = ("float?", *_POSITIVE[1:])
 ALGO_RULES = {
-    "lr": _POSITIVE, "q_lr": ("float?", *_POSITIVE[1:]), "alpha_lr": ("float?", *_POSITIVE[1:]),
+    "lr": _POSITIVE, "q_lr": _OPTIONAL_POSITIVE, "alpha_lr": _OPTIONAL_POSITIVE,
     "adam_eps": _POSITIVE, "gamma": _UNIT, "tau": _UNIT, "critic_target_tau": _UNIT,
     "target_update": _POSITIVE, "alpha": _UNIT, "alpha_init": _POSITIVE,
     "eps_init": _PROBABILITY, "eps_min": _PROBABILITY, "eps_decay": _UNIT,
     "gae_lambda": _PROBABILITY, "clip_epsilon": _POSITIVE, "entropy_coeff": _NON_NEGATIVE,
     "value_coeff": _NON_NEGATIVE, "max_grad_norm": _POSITIVE,
-    "grad_clip": ("float?", *_POSITIVE[1:]),
+    "grad_clip": _OPTIONAL_POSITIVE,
     "updates_per_step": _POSITIVE, "stddev_clip": _POSITIVE,
-    "reward_clip": ("float?", *_POSITIVE[1:]), "clip_value": ("float?", *_POSITIVE[1:]),
+    "reward_clip": _OPTIONAL_POSITIVE, "clip_value": _OPTIONAL_POSITIVE,
     "batch_size": _COUNT, "minibatch_size": _COUNT, "frames_per_batch": _COUNT,
     "buffer_size": _COUNT, "epochs": _COUNT, "nstep": _COUNT, "hidden_dim": _COUNT,
     "feature_dim": _COUNT, "update_every_steps": _COUNT, "policy_frequency": _COUNT,

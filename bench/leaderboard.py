@@ -67,16 +67,13 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
                 row = compare(group, spec, paper_table)
                 if row["n_seeds"]:   # none: e.g. success_rate of a task without a success notion
                     rows.append({"experiment": experiment, **row})
-    board = pd.DataFrame(rows, columns=COLUMNS)
-    for experiment, ran in runs.groupby("experiment"):   # totals per config, for every row of it
-        for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"]):
-            done = group[group.status == "completed"]
-            at = ((board.experiment == experiment) & (board.task == task) & (board.algo == algo)
-                  & (board.variant == variant))
-            if len(done):
-                board.loc[at, "episodes"] = float(pd.DataFrame(list(done.final_metrics))
-                                                  .get("episodes", pd.Series([0])).mean())
-                board.loc[at, "wall_s"] = float(done.wall_s.mean())
+    # totals per config, beside every row of it
+    config = ["experiment", "task", "algo", "variant"]
+    done = runs[runs.status == "completed"]
+    totals = done.assign(episodes=[float(f.get("episodes", 0)) for f in done.final_metrics]) \
+        .groupby(config)[["episodes", "wall_s"]].mean()
+    board = pd.DataFrame(rows, columns=COLUMNS).drop(columns=["episodes", "wall_s"]) \
+        .join(totals, on=config)
     for column in ("iqm", "mean", "ci_low", "ci_high", "mean_ci_low", "mean_ci_high", "arrival",
                    "paper_low", "paper_high", "wall_s"):
         board[column] = board[column].astype(float).round(4)
