@@ -212,10 +212,13 @@ def check_task(cfg, family: str, suite: str, names, cameras) -> None:
 
 
 def info(cfg: dict) -> TaskInfo:
-    """Every suite's `info`: its config's metrics, PSL's episode metrics after them under
-    `task.method=psl`, and the obs modes the method builds."""
+    """Every suite's `info`: its config's metrics, PSL's episode metrics and per-stage success
+    after them under `task.method=psl`, and the obs modes the method builds."""
     psl = cfg.get("method", "e2e") == "psl"
-    metrics = tuple(cfg.get("metrics") or ()) + (tuple(cfg["psl"]["metrics"]) if psl else ())
+    metrics = tuple(cfg.get("metrics") or ())
+    if psl:
+        from tasks.psl.env import make_plan, stage_metrics
+        metrics += tuple(cfg["psl"]["metrics"]) + stage_metrics(len(make_plan(cfg)))
     modes = OBS_MODES if psl else tuple(mode for mode in OBS_MODES if mode != "local_state")
     return default_info(cfg, modes, metrics=metrics)
 

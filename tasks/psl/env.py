@@ -35,6 +35,12 @@ METRICS = ("stages_reached", "stages_completed", "seq_failed", "seq_steps", "lea
            "seq_contacts")
 
 
+def stage_metrics(plan_length: int) -> tuple[str, ...]:
+    """Per-stage success, one 0/1 per stage of the plan (`stage_2_done`: the episode got past its
+    second stage): averaged over evaluation episodes, each stage's success rate."""
+    return tuple(f"stage_{k}_done" for k in range(1, plan_length + 1))
+
+
 class StageMonitor:
     """§D.3.1's stage termination conditions, from the estimated poses only."""
 
@@ -128,7 +134,7 @@ class PSLEnv(SceneTask):
     # --------------------------------------------------------------------------- the episode
     def outputs(self) -> dict:
         specs = super().outputs()
-        specs.update({name: vector() for name in METRICS})
+        specs.update({name: vector() for name in (*METRICS, *stage_metrics(len(self.plan)))})
         specs.update(stage_index=integer(), stage_operator=integer(), stage_steps=integer(),
                      object_relative=vector(3), target_relative=vector(3),
                      ee_scale=vector(len(self.ee_scale)), controller_lead=vector(3))
@@ -222,6 +228,8 @@ class PSLEnv(SceneTask):
         values = super().observe()
         values.update({name: float(ep.t if name == "learner_steps" else getattr(ep, name))
                        for name in METRICS})
+        values.update({name: float(ep.stages_completed >= k)
+                       for k, name in enumerate(stage_metrics(len(self.plan)), start=1)})
         values.update(stage_index=ep.stage, stage_operator=estimates["operator"],
                       stage_steps=ep.stage_t, object_relative=estimates["object"],
                       target_relative=estimates["target"], ee_scale=self.ee_scale,

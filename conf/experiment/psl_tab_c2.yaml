@@ -1,0 +1,59 @@
+# @package _global_
+# PSL appendix Table C.2 and Fig. C.3 (Meta-World two-stage: bin picking, assembly, hammer) at
+# budget=cpu: PSL with the CPU-feasible learner, SAC on PSL's local state (`PSL (SAC, local
+# state)`; the paper's PSL is DrQ-v2 on the wrist camera: psl_tab_c2_paper), beside E2E (SAC on
+# the task's state vector, the same 20k agent steps) and the SayCan-style baseline (scripted
+# skills behind the same Plan and Sequencing modules, as psl_saycan, with 3 seeds here), 3 seeds
+# each. RAPS and TAMP are the paper's numbers only. Run it with
+#   python -m bench.reproduce experiment=psl_tab_c2 hydra/launcher=local
+defaults:
+  - override /budget: cpu
+
+name: psl_tab_c2
+budget:
+  total_steps: 20000        # agent steps (the Meta-World tasks' cpu budget); PSL's are learner steps
+  eval_every: 2500
+  eval_episodes: 10
+
+hydra:
+  sweeper:
+    params:
+      task: metaworld/bin_picking,metaworld/assembly,metaworld/hammer
+      seed: 0,1,2
+
+# PSL first, then E2E, then SayCan: the order a session short of time would want them in.
+sweeps:
+  - {task.method: psl, task.obs: local_state, algo: sac}
+  - {algo: sac}
+  - {algo: saycan, task.method: psl, task.obs: local_state, plan.prompt: skills,
+     psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
+
+table_files:
+  psl_tab_c2_only: [C.2]
+table:
+  # PSL: final success, per-stage success, and how fast it gets there (Fig. C.3's x-axes)
+  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state)", metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state)", metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state)", metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
+  # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
+  - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-Hammer, metric: success_rate}}
+  - {task: metaworld/bin_picking, algo: saycan, variant: "budget.eval_episodes=50,budget.eval_every=1,budget.total_steps=1,plan.prompt=skills,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: SayCan, metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: saycan, variant: "budget.eval_episodes=50,budget.eval_every=1,budget.total_steps=1,plan.prompt=skills,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: SayCan, metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: saycan, variant: "budget.eval_episodes=50,budget.eval_every=1,budget.total_steps=1,plan.prompt=skills,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: SayCan, metric: success_rate,
+     paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-Hammer, metric: success_rate}}
