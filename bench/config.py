@@ -191,28 +191,36 @@ def validate_command_line(argv: list[str]) -> None:
                     raise ConfigError(f"unknown {key} {value!r}; valid: {', '.join(options(key))}")
         axes[key] = values
     with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
-        base = [f"{k}={v[0]}" for k, v in axes.items()]
-        try:
-            first = compose("config", overrides=base, return_hydra_config=True)
-        except (HydraException, OmegaConfBaseException) as error:
-            message = str(error).splitlines()[0]
-            unknown = re.match(r"Could not override '((\w+)\.[\w.]+)'", message)
-            if unknown and unknown.group(2) in ("algo", "task", "budget"):
-                key, group = unknown.groups()
-                rest = [o for o in base if not o.startswith(f"{key}=")]
-                known = compose("config", overrides=rest)[group]
-                parent = OmegaConf.select(known, key.split(".", 1)[1].rpartition(".")[0]) \
-                    if "." in key.split(".", 1)[1] else known
-                valid = sorted(parent) if OmegaConf.is_dict(parent) else []
-                message = (f"unknown key {key}; valid keys here: {', '.join(valid)} "
-                           f"(add a new one with +{key}=...)")
-            for plugin, extra in (("submitit", "slurm"), ("ray", "ray")):
-                if f"hydra/launcher/{plugin}" in message:
-                    message += f" (install it with: pip install -e '.[{extra}]')"
-            raise ConfigError(message) from None
-        for key, value in (first.hydra.sweeper.get("params") or {}).items():
-            if key not in axes:  # the experiment's own sweep, unless the command line overrides it
+        # The experiment's own sweep (e.g. its tasks) first, unless the command line overrides
+        # it: a key like task.method=psl only exists once the swept task is chosen.
+        groups = [f"{k}={v[0]}" for k, v in axes.items() if k in GROUPS]
+        sweep = _compose_explained(groups).hydra.sweeper.get("params") or {}
+        for key, value in sweep.items():
+            if key not in axes:
                 axes[key] = _sweep_values(parser.parse_override(f"{key}={value}"))
+        _compose_explained([f"{k}={v[0]}" for k, v in axes.items()])
         for combo in itertools.product(*axes.values()):
             cfg = compose("config", overrides=[f"{k}={v}" for k, v in zip(axes, combo)])
             validate(cfg)
+
+
+def _compose_explained(overrides: list[str]) -> DictConfig:
+    """compose(), with Hydra's error turned into one line that names what is valid."""
+    try:
+        return compose("config", overrides=overrides, return_hydra_config=True)
+    except (HydraException, OmegaConfBaseException) as error:
+        message = str(error).splitlines()[0]
+        unknown = re.match(r"Could not override '((\w+)\.[\w.]+)'", message)
+        if unknown and unknown.group(2) in ("algo", "task", "budget"):
+            key, group = unknown.groups()
+            rest = [o for o in overrides if not o.startswith(f"{key}=")]
+            known = compose("config", overrides=rest)[group]
+            parent = OmegaConf.select(known, key.split(".", 1)[1].rpartition(".")[0]) \
+                if "." in key.split(".", 1)[1] else known
+            valid = sorted(parent) if OmegaConf.is_dict(parent) else []
+            message = (f"unknown key {key}; valid keys here: {', '.join(valid)} "
+                       f"(add a new one with +{key}=...)")
+        for plugin, extra in (("submitit", "slurm"), ("ray", "ray")):
+            if f"hydra/launcher/{plugin}" in message:
+                message += f" (install it with: pip install -e '.[{extra}]')"
+        raise ConfigError(message) from None
