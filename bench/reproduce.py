@@ -47,6 +47,15 @@ def collect_records(runs_dir: Path, records_dir: Path) -> int:
     return count
 
 
+def sweep_override(key: str, value) -> str:
+    """One `sweeps:` entry as a command-line override. A task key (task.method=psl) exists only
+    once Hydra has picked the swept task, and Hydra composes the sweep's base config with the
+    default task: as a one-value sweep, choice(psl), it is set per job instead."""
+    if key.startswith("task.") and "," not in str(value) and "(" not in str(value):
+        return f"{key}=choice({value})"
+    return f"{key}={value}"
+
+
 def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
     paper_table = load_paper_table()
     rows = [compare(runs, spec, paper_table) for spec in experiment_tables()[name]]
@@ -120,7 +129,7 @@ def main(argv=None) -> int:
     if not args.no_run:
         for sweep in experiment_sweeps(name) or [{}]:
             command = [sys.executable, "-m", "bench.train", "-m", *args.overrides,
-                       *(f"{key}={value}" for key, value in sweep.items()),
+                       *(sweep_override(key, value) for key, value in sweep.items()),
                        f"hydra.sweep.dir={runs_dir}"]
             if subprocess.call(command, cwd=PROJECT_ROOT) == 2:
                 return 2
