@@ -20,7 +20,7 @@ from bench.reference import (
     experiment_tables,
     load_paper_table,
 )
-from bench.stats import COUNTER_KEYS, load_runs, records_line, runs_for_row
+from bench.stats import COUNTER_KEYS, load_runs, records_line, runs_for_row, variant_text
 
 COLUMNS = ["experiment", *TABLE_COLUMNS, "episodes", "wall_s"]
 
@@ -42,12 +42,14 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
             # one row per config the row's runs come in (a sweep of the whole experiment with
             # extra overrides, e.g. budget=smoke, is a variant of each of its rows)
             pool = runs_for_row(ran, spec)
-            for variant in pool.variant.unique() if len(pool) else [spec.get("variant", "")]:
+            for variant in pool.variant.unique() if len(pool) else \
+                    [variant_text(spec.get("variant", ""))]:
                 row = compare(ran, {**spec, "variant": variant}, paper_table)
                 if experiment not in tables and not row["n_seeds"]:
                     continue   # a row of a config this ad-hoc sweep did not complete
                 rows.append({"experiment": experiment, **row})
-                covered.add((spec["task"], spec["algo"], variant, spec["metric"]))
+                if "reach" not in spec:   # a time-to-reach row leaves the final metric's own
+                    covered.add((spec["task"], spec["algo"], variant, spec["metric"]))
         for (task, algo, variant), group in ran.groupby(["task", "algo", "variant"], sort=True):
             done = group[group.status == "completed"]
             finals = pd.DataFrame(list(done.final_metrics))

@@ -1,8 +1,9 @@
 """python -m bench.plots [--records DIR] [--out DIR]
 
 Regenerates every figure from run records: for each experiment and task, learning curves of its
-final metric and success rate (IQM over seeds with 95% bootstrap bands, x = env steps), and for each
-experiment with a paper table, ours-vs-paper bars.
+final metric and success rate, one per config (IQM over seeds with 95% bootstrap bands; x = env
+steps, and for PSL runs also trials, i.e. training episodes), and for each experiment with a paper
+table, ours-vs-paper bars.
 """
 from __future__ import annotations
 
@@ -21,7 +22,14 @@ from bench.reference import (
     load_paper_table,
     official_curve,
 )
-from bench.stats import curve_estimates, load_curves, load_runs, read_table, records_line
+from bench.stats import (
+    curve_estimates,
+    load_curves,
+    load_runs,
+    read_table,
+    records_line,
+    variant_overrides,
+)
 
 
 def _slug(text: str) -> str:
@@ -34,7 +42,32 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def curve_labels(experiment: str) -> dict[tuple, str]:
+    """(task, algo, variant) -> the label the experiment's table gives those runs, so that two
+    configs of one algorithm (PSL's SAC and E2E's SAC) are two curves, named as in the table."""
+    labels = {}
+    for spec in experiment_tables().get(experiment, []):
+        variant = spec.get("variant", "")
+        key = variant if isinstance(variant, str) else tuple(sorted(variant.items()))
+        labels.setdefault((spec["task"], spec["algo"], key), spec.get("label", spec["algo"]))
+    return labels
+
+
+def _label(labels: dict, task: str, algo: str, variant: str) -> str:
+    overrides = variant_overrides(variant)
+    for (t, a, key), label in labels.items():
+        matches = key == variant if isinstance(key, str) else \
+            {k: str(v) for k, v in key}.items() <= overrides.items()
+        if (t, a) == (task, algo) and matches:
+            return label
+    return f"{algo} ({variant})" if variant else algo
+
+
 def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
+    """One figure per experiment x task: a curve per config (algo and variant), IQM over seeds
+    with its 95% band, of the final metric and success rate against env steps; PSL runs (their
+    records have `stages_completed`) get a second row against training episodes, the "trials"
+    of PSL's figures, where its learner steps are the env steps."""
     written = []
     # Interrupted runs (to be resumed) are curves too, up to where they stopped.
     drawn = runs[runs.status.isin(["completed", "interrupted"])]
@@ -51,29 +84,38 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
         if metrics[0] == "success_rate":   # scored by success (manipulation): the return beside it
             metrics[1:] = ["return_mean"]
         # With action repeat, x is frames: the unit the DrQ-v2 curves (and DMC papers) use.
-        x = "frames" if (first_eval.frames != first_eval.env_steps).any() else "env_steps"
-        fig = Figure(figsize=(5.5 * len(metrics), 4))
-        axes = fig.subplots(1, len(metrics), squeeze=False)
-        for ax, metric in zip(axes[0], metrics):
-            for algo, runs_of_algo in group.groupby("algo"):
-                curves, steps = load_curves(runs_of_algo.run_dir, metric, x)
-                if curves is None:
-                    continue
-                iqm, low, high = curve_estimates(curves)
-                stopped = (runs_of_algo.status == "interrupted").sum()
-                note = f", {stopped} interrupted" if stopped else ""
-                line, = ax.plot(steps, iqm, label=f"{algo} (n={len(curves)}{note})")
-                ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
-            if metric in ("steps_to_target", "steps_to_complete") and "optimal_steps" in \
-                    first_eval.columns:
-                optimal, steps = load_curves(group.run_dir, "optimal_steps")
-                ax.axhline(optimal.mean(), color="k", linestyle=":", label="optimal (mean)")
-            if metric == "return_mean" and task.startswith("dmc/") and "drqv2" in set(group.algo):
-                _official_drqv2(ax, task.split("/", 1)[1], up_to=first_eval.frames.max())
-            ax.set_xlabel(x.replace("_", " "))
-            ax.set_ylabel(f"{metric} (IQM, 95% CI)")
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize=8)
+        xs = ["frames" if (first_eval.frames != first_eval.env_steps).any() else "env_steps"]
+        if any("stages_completed" in t.columns for _, t in readable):
+            xs.append("episodes")
+        labels = curve_labels(experiment)
+        fig = Figure(figsize=(5.5 * len(metrics), 4 * len(xs)))
+        axes = fig.subplots(len(xs), len(metrics), squeeze=False)
+        for row, x in enumerate(xs):
+            for ax, metric in zip(axes[row], metrics):
+                for (algo, variant), of_config in group.groupby(["algo", "variant"]):
+                    curves, steps = load_curves(of_config.run_dir, metric, x)
+                    if curves is None:
+                        continue
+                    iqm, low, high = curve_estimates(curves)
+                    stopped = (of_config.status == "interrupted").sum()
+                    note = f", {stopped} interrupted" if stopped else ""
+                    name = _label(labels, task, algo, variant)
+                    line, = ax.plot(steps, iqm, label=f"{name} (n={len(curves)}{note})")
+                    ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.2,
+                                    linewidth=0)
+                if metric in ("steps_to_target", "steps_to_complete") and "optimal_steps" in \
+                        first_eval.columns:
+                    optimal, steps = load_curves(group.run_dir, "optimal_steps")
+                    ax.axhline(optimal.mean(), color="k", linestyle=":", label="optimal (mean)")
+                if metric == "return_mean" and task.startswith("dmc/") \
+                        and "drqv2" in set(group.algo):
+                    _official_drqv2(ax, task.split("/", 1)[1], up_to=first_eval.frames.max())
+                ax.set_xlabel({"episodes": "trials (training episodes)",
+                               "env_steps": "env steps (PSL: learner steps)"
+                               if len(xs) > 1 else "env steps"}.get(x, x.replace("_", " ")))
+                ax.set_ylabel(f"{metric} (IQM, 95% CI)")
+                ax.grid(alpha=0.3)
+                ax.legend(fontsize=8)
         fig.suptitle(f"{experiment}: {task}")
         fig.tight_layout()
         written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_curves.png"))

@@ -15,7 +15,14 @@ import pandas as pd
 from omegaconf import OmegaConf
 
 from bench.config import CONF_DIR
-from bench.stats import arrival, estimate, runs_for_row, table_row_values, verdict
+from bench.stats import (
+    arrival,
+    estimate,
+    runs_for_row,
+    table_row_values,
+    variant_text,
+    verdict,
+)
 
 PROJECT_ROOT = CONF_DIR.parent
 REFERENCE_TABLE = PROJECT_ROOT / "results" / "reference" / "paper_tables.csv"
@@ -114,6 +121,8 @@ def reference(ref: dict | None, table: pd.DataFrame) -> Reference | None:
 
 
 def our_protocol(spec: dict) -> str:
+    if "reach" in spec:
+        return f"first evaluation at {spec['metric']} >= {spec['reach']}"
     if spec.get("from") == "train":
         return "training average"
     return f"evaluation at {int(spec['frame'])} frames" if "frame" in spec else "final evaluation"
@@ -141,9 +150,13 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
     frames = int(ran.frames.mean()) if len(ran) else None
     base_metric = spec["metric"].split("@")[0]   # `time_to_goal@g5_0` has time_to_goal's goal
     goal = mine.metric_goals.iloc[0].get(base_metric, "max") if len(mine) else "max"
+    metric = spec["metric"]
+    if "reach" in spec:   # how long it took to get there: fewer is better
+        goal, metric = "min", f"{spec.get('x', 'env_steps')} to {metric} >= {spec['reach']}"
     est = estimate(values) if values else None
     row = {"task": spec["task"], "algo": spec["algo"], "label": spec.get("label", spec["algo"]),
-           "variant": spec.get("variant", ""), "metric": spec["metric"], "protocol": protocol,
+           "variant": variant_text(spec.get("variant", "")),
+           "metric": metric, "protocol": protocol,
            "goal": goal, "n_seeds": len(values),
            "n_failed": int(mine.status.isin(["failed", "diverged"]).sum()),
            "arrival": arrival(mine, spec),
@@ -163,6 +176,9 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
            "verdict": verdict(goal, ref.value if ref else None, est.iqm_ci if est else None,
                               len(values), ref.interval if ref else None, comparable),
            "note": spec.get("note", "")}
-    if not values and row["arrival"] == 0.0:
-        row["note"] = row["note"] or "no episode arrived: no value to compare"
+    if spec.get("reference_only"):   # a method this suite does not run: the paper's number only
+        row["verdict"], row["note"] = "reference_only", spec["reference_only"]
+    elif not values and row["arrival"] == 0.0:
+        row["note"] = row["note"] or ("no run got there" if "reach" in spec
+                                      else "no episode arrived: no value to compare")
     return row

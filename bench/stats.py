@@ -6,6 +6,7 @@ summary.json as `final_metrics`. Everything here reads that, never eval.csv's la
 from __future__ import annotations
 
 import json
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -59,7 +60,8 @@ def curve_estimates(curves: np.ndarray, reps: int = 500, seed: int = BOOTSTRAP_S
 
 MIN_SEEDS = 3   # fewer runs than this give a number to look at, never a verdict
 VERDICTS = ("reproduced", "better", "worse", "indicative", "not_comparable", "not_run",
-            "no_reference")
+            "no_reference", "reference_only")
+CONVERGED = 0.9   # "trials to converge" (PSL Fig. C.1): the first evaluation at success >= this
 
 
 def verdict(goal: str, paper: float | None, ci: tuple[float, float] | None, n: int,
@@ -167,11 +169,30 @@ def load_curves(run_dirs, metric: str, x: str = "env_steps"):
     return np.stack([t[metric].to_numpy()[:length] for t in tables]), steps
 
 
+def variant_overrides(variant: str) -> dict[str, str]:
+    """A run's variant ("task.method=psl,task.obs=local_state", Hydra's override_dirname) as
+    {key: value}; a value may itself hold commas (a list), so split only before a `key=`."""
+    return dict(part.split("=", 1) for part in re.split(r",(?=[\w.+~/]+=)", variant) if part)
+
+
+def variant_text(variant: str | dict) -> str:
+    """A table row's variant as a string: a mapping of overrides reads as Hydra writes them."""
+    if isinstance(variant, dict):
+        return ",".join(f"{key}={value}" for key, value in sorted(variant.items()))
+    return variant
+
+
 def runs_for_row(runs: pd.DataFrame, spec: dict) -> pd.DataFrame:
-    """The runs a table row speaks for: its task and algo, in the variant the row names, or else
-    the experiment as declared (its variants stay in the leaderboard)."""
-    if "variant" in spec:
-        pool = runs[runs.variant == spec["variant"]]
+    """The runs a table row speaks for: its task and algo, in the variant the row names (the
+    exact override string, or a mapping of overrides the run's variant includes), or else the
+    experiment as declared (its variants stay in the leaderboard)."""
+    wanted = spec.get("variant")
+    if isinstance(wanted, dict):
+        wanted = {key: str(value) for key, value in wanted.items()}
+        pool = runs[runs.variant.map(lambda v: wanted.items() <= variant_overrides(v).items())
+                    .astype(bool)]
+    elif wanted is not None:
+        pool = runs[runs.variant == wanted]
     else:
         pool = runs[runs.variant == ""] if (runs.variant == "").any() else runs
     return pool[(pool.task == spec["task"]) & (pool.algo == spec["algo"])]
@@ -186,6 +207,11 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
     "average training return" at the end of training."""
     runs = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])]
     metric = spec["metric"]
+    if "reach" in spec:
+        return [value for run_dir in runs[runs.status == "completed"].run_dir
+                if (value := first_reaching(read_table(Path(run_dir) / "eval.csv"), metric,
+                                            spec["reach"], spec.get("x", "env_steps")))
+                is not None]
     if spec.get("from") == "train":
         values = []
         for run_dir in runs[runs.status == "completed"].run_dir:
@@ -208,6 +234,30 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
     return values
 
 
+def first_reaching(curve: pd.DataFrame | None, metric: str, reach, x: str) -> float | None:
+    """How long a run took to get there: `x` (env_steps, or episodes: PSL's "trials") at its first
+    evaluation with `metric` >= `reach` (a number, or "final": the run's own final value, for a
+    run that learned something: final > 0). None when it never did."""
+    if curve is None or metric not in curve or x not in curve or curve.empty:
+        return None
+    target = float(curve[metric].iloc[-1]) if reach == "final" else float(reach)
+    if reach == "final" and not target > 0:
+        return None
+    hit = curve[curve[metric] >= target]
+    return float(hit[x].iloc[0]) if len(hit) else None
+
+
+def reached(runs: pd.DataFrame, spec: dict) -> float | None:
+    """For a `reach:` row, the fraction of its completed runs that got there."""
+    done = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])
+                & (runs.status == "completed")]
+    if "reach" not in spec or done.empty:
+        return None
+    hits = [first_reaching(read_table(Path(d) / "eval.csv"), spec["metric"], spec["reach"],
+                           spec.get("x", "env_steps")) is not None for d in done.run_dir]
+    return float(np.mean(hits))
+
+
 def arrival(runs: pd.DataFrame, spec: dict) -> float | None:
     """For a row of a metric that only counts episodes that arrived (the task's
     `arrival_metrics`), the fraction of final-evaluation episodes that did, over the row's
@@ -215,6 +265,8 @@ def arrival(runs: pd.DataFrame, spec: dict) -> float | None:
     runs = runs[(runs.task == spec["task"]) & (runs.algo == spec["algo"])
                 & (runs.status == "completed")]
     metric, _, case = spec["metric"].partition("@")
+    if "reach" in spec:
+        return reached(runs, spec)
     if runs.empty or "frame" in spec or spec.get("from") == "train" \
             or metric not in runs.arrival_metrics.iloc[0]:
         return None

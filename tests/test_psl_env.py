@@ -73,6 +73,7 @@ def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
     assert last["success"].item() and last["terminated"].item()
     assert last["stages_completed"].item() == 1 and last["seq_failed"].item() == 0
     assert last["learner_steps"].item() == len(steps) <= 50
+    assert last["stage_1_done"].item() == 1   # robosuite Lift: a one-stage plan
 
 
 def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
@@ -86,6 +87,19 @@ def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
     assert td["seq_failed"].item() == 1 and td["stages_reached"].item() == 0
 
 
+def test_a_stage_out_of_steps_ends_the_episode_and_is_recorded():
+    env, _ = make("metaworld/assembly")
+    td, horizon = env.reset(), env.stage_horizon
+    still = torch.zeros(env.action_spec.shape)   # the hand never closes on the handle
+    for step in range(1, horizon + 1):
+        td = env.step(td.set("action", still))["next"]
+        assert td["done"].item() == (step == horizon)
+    assert td["truncated"].item() and not td["terminated"].item()
+    assert td["learner_steps"].item() == horizon and td["stages_reached"].item() == 1
+    assert td["stages_completed"].item() == 0 and td["seq_failed"].item() == 0
+    assert td["stage_1_done"].item() == 0 and td["stage_2_done"].item() == 0
+
+
 def test_a_planning_failure_never_crashes_a_run(tmp_path):
     run = tmp_path / "run"
     result = run_cli("bench.train", "task=robosuite/lift", *PSL, "algo=saycan", "seq.back_off=[]",
@@ -95,6 +109,7 @@ def test_a_planning_failure_never_crashes_a_run(tmp_path):
     row = (run / "eval.csv").read_text().splitlines()
     values = dict(zip(row[0].split(","), row[-1].split(",")))
     assert float(values["seq_failed"]) == 1.0 and float(values["success_rate"]) == 0.0
+    assert float(values["stage_1_done"]) == 0.0   # per-stage success, one column per stage
 
 
 def test_same_seed_same_episode_and_resume_mid_episode_replays():

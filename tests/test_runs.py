@@ -46,8 +46,10 @@ PAIRS += [(f"{task} task.horizon=50", algo)
           for algo in options("algo")
           if algo not in ("sac", "drqv2", *PRESETS) and _can_act(task, algo)]
 # PSL's env under its learners: SAC on the local state, DrQ-v2 on the wrist camera (PSL's own).
-PAIRS += [("robosuite/lift task.method=psl task.obs=local_state", "sac"),
-          ("metaworld/assembly task.method=psl task.obs=wrist", "drqv2")]
+# One task of each suite, each learner.
+PSL_TASKS = ("robosuite/lift", "metaworld/assembly", "kitchen/microwave", "obstructed/push")
+PAIRS += [(f"{task} task.method=psl task.obs={obs}", algo) for task in PSL_TASKS
+          for obs, algo in (("local_state", "sac"), ("wrist", "drqv2"))]
 
 
 def train(run_dir: Path, *overrides, timeout=600):
@@ -122,6 +124,11 @@ RESUMABLE = {
               "budget.eval_every=300", "budget.eval_episodes=1", "algo.num_seed_frames=200",
               "algo.num_expl_steps=50", "algo.batch_size=32", "algo.hidden_dim=64",
               "algo.buffer_size=5000"],
+    # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
+    # and the Sequencing state come back from the checkpoint
+    "psl_sac": ["task=metaworld/assembly", "task.method=psl", "task.obs=local_state",
+                "algo=sac", "budget.total_steps=1500", "budget.eval_every=250",
+                "budget.eval_episodes=2", "algo.learning_starts=256", "algo.batch_size=64"],
     # three learners, an option running across the kill, and a high-level transition left open
     # at a batch end
     "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120", "algo=hrl_joint",

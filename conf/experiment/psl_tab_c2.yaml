@@ -29,16 +29,17 @@ sweeps:
      psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
 
 table_files:
-  psl_tab_c2_only: [C.2]
+  psl_c2: [C.2]
+  psl_fig_c3: [C.3]
 table:
   # PSL: final success, per-stage success, and how fast it gets there (Fig. C.3's x-axes)
-  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state",
+  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl},
      label: "PSL (SAC, local state)", metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
-  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state",
+  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl},
      label: "PSL (SAC, local state)", metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
-  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state",
+  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl},
      label: "PSL (SAC, local state)", metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
   # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
@@ -48,12 +49,62 @@ table:
      paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-Assembly, metric: success_rate}}
   - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-Hammer, metric: success_rate}}
-  - {task: metaworld/bin_picking, algo: saycan, variant: "budget.eval_episodes=50,budget.eval_every=1,budget.total_steps=1,plan.prompt=skills,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
-     label: SayCan, metric: success_rate,
+  - {task: metaworld/bin_picking, algo: saycan, variant: {plan.prompt: skills}, label: SayCan, metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-BinPick, metric: success_rate}}
-  - {task: metaworld/assembly, algo: saycan, variant: "budget.eval_episodes=50,budget.eval_every=1,budget.total_steps=1,plan.prompt=skills,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
-     label: SayCan, metric: success_rate,
+  - {task: metaworld/assembly, algo: saycan, variant: {plan.prompt: skills}, label: SayCan, metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-Assembly, metric: success_rate}}
-  - {task: metaworld/hammer, algo: saycan, variant: "budget.eval_episodes=50,budget.eval_every=1,budget.total_steps=1,plan.prompt=skills,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
-     label: SayCan, metric: success_rate,
+  - {task: metaworld/hammer, algo: saycan, variant: {plan.prompt: skills}, label: SayCan, metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-Hammer, metric: success_rate}}
+  # RAPS (Dreamer over motion primitives) and TAMP (PDDLStream with the simulator's state) are not
+  # part of this suite: the appendix took RAPS's numbers from its paper (§E.1), and TAMP needs a
+  # hand-written problem file per task with privileged access to the simulator (§E.3)
+  - {task: metaworld/bin_picking, algo: raps, label: RAPS, metric: success_rate,
+     reference_only: "RAPS is not in this suite: the appendix copies its numbers from Dalal et al. 2021 (§E.1)",
+     paper: {source: psl_appendix, table: C.2, method: RAPS, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: raps, label: RAPS, metric: success_rate,
+     reference_only: "RAPS is not in this suite: the appendix copies its numbers from Dalal et al. 2021 (§E.1)",
+     paper: {source: psl_appendix, table: C.2, method: RAPS, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: raps, label: RAPS, metric: success_rate,
+     reference_only: "RAPS is not in this suite: the appendix copies its numbers from Dalal et al. 2021 (§E.1)",
+     paper: {source: psl_appendix, table: C.2, method: RAPS, task: MW-Hammer, metric: success_rate}}
+  - {task: metaworld/bin_picking, algo: tamp, label: TAMP, metric: success_rate,
+     reference_only: "TAMP is not in this suite: PDDLStream with privileged simulator state and a problem file per task (§E.3)",
+     paper: {source: psl_appendix, table: C.2, method: TAMP, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: tamp, label: TAMP, metric: success_rate,
+     reference_only: "TAMP is not in this suite: PDDLStream with privileged simulator state and a problem file per task (§E.3)",
+     paper: {source: psl_appendix, table: C.2, method: TAMP, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: tamp, label: TAMP, metric: success_rate,
+     reference_only: "TAMP is not in this suite: PDDLStream with privileged simulator state and a problem file per task (§E.3)",
+     paper: {source: psl_appendix, table: C.2, method: TAMP, task: MW-Hammer, metric: success_rate}}
+  # Fig. C.3's two x-axes: trials (training episodes) and learner steps to 0.9 success; for E2E,
+  # the steps to its own final success (the issue's target: PSL in <= 1/5 of those)
+  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: 0.9, x: episodes, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: 0.9, x: env_steps, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
+     x: env_steps, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: 0.9, x: episodes, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: 0.9, x: env_steps, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
+     x: env_steps, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: 0.9, x: episodes, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: 0.9, x: env_steps, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
+     x: env_steps, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stage_1_done, in_table: C.3}
