@@ -39,6 +39,8 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
     for experiment, ran in runs.groupby("experiment", sort=True):
         covered = set()
         for spec in tables.get(experiment, every_spec):
+            if spec.get("experiment", experiment) != experiment:
+                continue   # another experiment's runs: a row of that experiment already
             # one row per config the row's runs come in (a sweep of the whole experiment with
             # extra overrides, e.g. budget=smoke, is a variant of each of its rows)
             pool = runs_for_row(ran, spec)

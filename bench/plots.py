@@ -21,6 +21,7 @@ from bench.reference import (
     experiment_tables,
     load_paper_table,
     official_curve,
+    runs_of,
 )
 from bench.stats import (
     curve_estimates,
@@ -139,10 +140,9 @@ def paper_bars(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     a table may mix returns, rates and metres."""
     written, paper_table = [], load_paper_table()
     for experiment, rows in experiment_tables().items():
-        ran = runs[runs.experiment == experiment]
         panels: dict[str, list] = {}
         for spec in rows:
-            row = compare(ran, spec, paper_table)
+            row = compare(runs_of(runs, experiment, spec), spec, paper_table)
             if not row["n_seeds"]:
                 continue
             at = f" @ {spec['frame']}" if "frame" in spec else ""

@@ -16,6 +16,7 @@ from omegaconf import OmegaConf
 
 from bench.config import CONF_DIR
 from bench.stats import (
+    CONVERGED,
     arrival,
     estimate,
     runs_for_row,
@@ -39,7 +40,7 @@ def experiment_tables() -> dict[str, list[dict]]:
     return tables
 
 
-def _experiment(name: str):
+def experiment_config(name: str):
     for path in sorted((CONF_DIR / "experiment").glob("*.yaml")):
         cfg = OmegaConf.load(path)
         if cfg.get("name", path.stem) == name:
@@ -50,7 +51,7 @@ def _experiment(name: str):
 def experiment_sweeps(name: str) -> list[dict]:
     """The sweeps an experiment runs: its `sweeps:` list (each a Hydra sweep of its own, since one
     Hydra sweep is a cartesian product), or [] for the one sweep of its `hydra.sweeper.params`."""
-    cfg = _experiment(name)
+    cfg = experiment_config(name)
     return OmegaConf.to_container(cfg.sweeps) if cfg.get("sweeps") else []
 
 
@@ -58,7 +59,7 @@ def experiment_table_files(name: str) -> dict[str, list[str]]:
     """Extra table files an experiment writes, one per paper table
     (`table_files: {wbm_tab4: [IV]}`): each holds the rows whose reference is in those paper
     tables (a row without a reference names its table in `in_table`)."""
-    cfg = _experiment(name)
+    cfg = experiment_config(name)
     return OmegaConf.to_container(cfg.table_files) if cfg.get("table_files") else {}
 
 
@@ -120,9 +121,13 @@ def reference(ref: dict | None, table: pd.DataFrame) -> Reference | None:
                      str(row.protocol))
 
 
+def reach_text(spec: dict) -> str:
+    return str(CONVERGED) if spec["reach"] == "converged" else str(spec["reach"])
+
+
 def our_protocol(spec: dict) -> str:
     if "reach" in spec:
-        return f"first evaluation at {spec['metric']} >= {spec['reach']}"
+        return f"first evaluation at {spec['metric']} >= {reach_text(spec)}"
     if spec.get("from") == "train":
         return "training average"
     return f"evaluation at {int(spec['frame'])} frames" if "frame" in spec else "final evaluation"
@@ -134,6 +139,13 @@ TABLE_COLUMNS = ["task", "algo", "label", "variant", "metric", "protocol", "goal
                  "mean_ci_high", "env_steps", "frames", "paper_value", "paper_low", "paper_high",
                  "paper_interval", "paper_source", "paper_protocol", "paper_frames",
                  "budget_fraction", "verdict", "note"]
+
+
+def runs_of(runs: pd.DataFrame, experiment: str, spec: dict) -> pd.DataFrame:
+    """The runs a row of `experiment`'s table is made of: its own experiment's, or those of the
+    experiment the row names (`experiment: psl_tab_c2`), so that a figure can set its runs
+    beside another experiment's without running them twice."""
+    return runs[runs.experiment == spec.get("experiment", experiment)]
 
 
 def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
@@ -152,7 +164,7 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
     goal = mine.metric_goals.iloc[0].get(base_metric, "max") if len(mine) else "max"
     metric = spec["metric"]
     if "reach" in spec:   # how long it took to get there: fewer is better
-        goal, metric = "min", f"{spec.get('x', 'env_steps')} to {metric} >= {spec['reach']}"
+        goal, metric = "min", f"{spec.get('x', 'env_steps')} to {metric} >= {reach_text(spec)}"
     est = estimate(values) if values else None
     row = {"task": spec["task"], "algo": spec["algo"], "label": spec.get("label", spec["algo"]),
            "variant": variant_text(spec.get("variant", "")),

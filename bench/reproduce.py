@@ -29,6 +29,7 @@ from bench.reference import (
     experiment_tables,
     load_paper_table,
     paper_table_of,
+    runs_of,
 )
 from bench.stats import load_runs
 
@@ -58,7 +59,8 @@ def sweep_override(key: str, value) -> str:
 
 def experiment_table(name: str, runs: pd.DataFrame) -> pd.DataFrame:
     paper_table = load_paper_table()
-    rows = [compare(runs, spec, paper_table) for spec in experiment_tables()[name]]
+    rows = [compare(runs_of(runs, name, spec), spec, paper_table)
+            for spec in experiment_tables()[name]]
     return pd.DataFrame(rows, columns=TABLE_COLUMNS)
 
 
@@ -135,8 +137,9 @@ def main(argv=None) -> int:
                 return 2
     if runs_dir.is_dir():  # also under --no-run: runs stopped mid-way (to resume) are recorded too
         collect_records(runs_dir, records_dir)
-    runs = load_runs(records_dir) if records_dir.is_dir() else pd.DataFrame()
-    if runs.empty:
+    # every experiment's records: a row may set this experiment's runs beside another's
+    runs = load_runs(args.root / "records") if records_dir.is_dir() else pd.DataFrame()
+    if runs.empty or not (runs.experiment == name).any():
         print(f"error: no records under {records_dir}", file=sys.stderr)
         return 2
     table = experiment_table(name, runs)

@@ -236,11 +236,13 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
 
 def first_reaching(curve: pd.DataFrame | None, metric: str, reach, x: str) -> float | None:
     """How long a run took to get there: `x` (env_steps, or episodes: PSL's "trials") at its first
-    evaluation with `metric` >= `reach` (a number, or "final": the run's own final value, for a
-    run that learned something: final > 0). None when it never did."""
+    evaluation with `metric` >= `reach` (a number; "converged": CONVERGED, PSL's "trials to
+    converge"; "final": the run's own final value, for a run that learned something: final > 0).
+    None when it never did."""
     if curve is None or metric not in curve or x not in curve or curve.empty:
         return None
-    target = float(curve[metric].iloc[-1]) if reach == "final" else float(reach)
+    target = {"final": float(curve[metric].iloc[-1]), "converged": CONVERGED}.get(reach, reach)
+    target = float(target)
     if reach == "final" and not target > 0:
         return None
     hit = curve[curve[metric] >= target]

@@ -7,8 +7,15 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from omegaconf import OmegaConf
 
 from bench import leaderboard, plots, reproduce
+from bench.reference import (
+    experiment_config,
+    experiment_tables,
+    load_paper_table,
+    reference,
+)
 from bench.stats import first_reaching, load_runs, variant_overrides
 
 PSL = "task.method=psl,task.obs=local_state"
@@ -107,3 +114,29 @@ def test_psl_curves_are_drawn_per_config_against_trials_too(runs, tmp_path):
     assert plots._label(labels, "metaworld/assembly", "sac", "") == "E2E (SAC, state)"
     written = plots.learning_curves(runs, tmp_path / "plots")
     assert [p.name for p in written] == ["metaworld_assembly_curves.png"]
+
+
+PSL_EXPERIMENTS = sorted(name for name in experiment_tables() if name.startswith("psl_"))
+
+
+@pytest.mark.parametrize("name", PSL_EXPERIMENTS)
+def test_every_psl_row_has_its_paper_value_and_a_sweep_that_runs_it(name):
+    """A row of a PSL table names a paper value that exists and a config (task, algo, variant)
+    that one of the experiment's sweeps (or the experiment it names) runs: a typo would
+    otherwise be a row that says `not_run` forever."""
+    paper_table = load_paper_table()
+    for spec in experiment_tables()[name]:
+        if spec.get("paper"):
+            assert reference(spec["paper"], paper_table) is not None
+        if spec.get("reference_only"):
+            continue
+        cfg = experiment_config(spec.get("experiment", name))
+        params = {k: str(v).split(",") for k, v in cfg.hydra.sweeper.params.items()}
+        sweeps = [{k: str(v) for k, v in s.items()} for s in (cfg.get("sweeps") or [{}])]
+        wanted = spec.get("variant") or {}
+        assert spec["task"] in params["task"], (name, spec)
+        assert any(spec["algo"] in sweep.get("algo", ",".join(params.get("algo", []))).split(",")
+                   and all(str(v) in sweep.get(k, ",".join(params.get(k, [])) or
+                                               str(OmegaConf.select(cfg, k))).split(",")
+                           for k, v in wanted.items())
+                   for sweep in sweeps), (name, spec)

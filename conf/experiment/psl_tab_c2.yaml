@@ -79,9 +79,9 @@ table:
   # Fig. C.3's two x-axes: trials (training episodes) and learner steps to 0.9 success; for E2E,
   # the steps to its own final success (the issue's target: PSL in <= 1/5 of those)
   - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate, reach: 0.9, x: episodes, in_table: C.3}
+     metric: success_rate, reach: converged, x: episodes, in_table: C.3}
   - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate, reach: 0.9, x: env_steps, in_table: C.3}
+     metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
      x: env_steps, in_table: C.3}
   - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -89,9 +89,9 @@ table:
   - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stage_1_done, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate, reach: 0.9, x: episodes, in_table: C.3}
+     metric: success_rate, reach: converged, x: episodes, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate, reach: 0.9, x: env_steps, in_table: C.3}
+     metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
      x: env_steps, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -99,9 +99,9 @@ table:
   - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stage_1_done, in_table: C.3}
   - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate, reach: 0.9, x: episodes, in_table: C.3}
+     metric: success_rate, reach: converged, x: episodes, in_table: C.3}
   - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate, reach: 0.9, x: env_steps, in_table: C.3}
+     metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
      x: env_steps, in_table: C.3}
   - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",

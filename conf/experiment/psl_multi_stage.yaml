@@ -1,0 +1,90 @@
+# @package _global_
+# PSL's multi-stage numbers (the project page, a secondary source: RS-NutRound 0.98, RS-NutSquare
+# 0.97, RS-NutAssembly 0.96, RS-CanBread 0.90, RS-CerealMilk 0.85, K-MS-3 1.0, K-MS-4 0.67, K-MS-5
+# 0.67), PSL vs E2E, at budget=cpu: PSL with SAC on its local state (`PSL (SAC, local state)`)
+# and E2E with SAC on the task's state, 20k agent steps (the suites' cpu budget), 3 seeds (48
+# runs: ~10 min each on one core at SAC's ~40 updates/s, ~4 h with both cores). The pixel
+# version is psl_multi_stage_paper. Run it with
+#   python -m bench.reproduce experiment=psl_multi_stage hydra/launcher=local
+defaults:
+  - override /budget: cpu
+
+name: psl_multi_stage
+budget:
+  eval_episodes: 10
+
+hydra:
+  sweeper:
+    params:
+      task: robosuite/nut_assembly_round,robosuite/nut_assembly_square,robosuite/nut_assembly,robosuite/pick_place_can_bread,robosuite/pick_place_cereal_milk,kitchen/ms3,kitchen/ms4,kitchen/ms5
+      seed: 0,1,2
+
+sweeps:
+  - {task.method: psl, task.obs: local_state, algo: sac}
+  - {algo: sac}
+
+table:
+  - {task: robosuite/nut_assembly_round, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: RS-NutRound, metric: success_rate}}
+  - {task: robosuite/nut_assembly_round, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/nut_assembly_round, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/nut_assembly_round, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: robosuite/nut_assembly_square, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: RS-NutSquare, metric: success_rate}}
+  - {task: robosuite/nut_assembly_square, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/nut_assembly_square, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/nut_assembly_square, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: robosuite/nut_assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: RS-NutAssembly, metric: success_rate}}
+  - {task: robosuite/nut_assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/nut_assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/nut_assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: robosuite/pick_place_can_bread, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: RS-CanBread, metric: success_rate}}
+  - {task: robosuite/pick_place_can_bread, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/pick_place_can_bread, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/pick_place_can_bread, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: robosuite/pick_place_cereal_milk, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: RS-CerealMilk, metric: success_rate}}
+  - {task: robosuite/pick_place_cereal_milk, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/pick_place_cereal_milk, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/pick_place_cereal_milk, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/ms3, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: K-MS-3, metric: success_rate}}
+  - {task: kitchen/ms3, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/ms3, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/ms3, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/ms4, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: K-MS-4, metric: success_rate}}
+  - {task: kitchen/ms4, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/ms4, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/ms4, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/ms5, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_project_page, table: main, method: PSL, task: K-MS-5, metric: success_rate}}
+  - {task: kitchen/ms5, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/ms5, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/ms5, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}

@@ -1,0 +1,114 @@
+# @package _global_
+# PSL appendix Fig. C.2: the 11 single-stage tasks (plan length 1: RS-Lift, RS-Door,
+# MW-Disassemble, K-Microwave, K-Slide, K-Light, K-Burner, K-Kettle, OS-Lift, OS-Push,
+# OS-Assembly), PSL vs E2E; the paper: asymptotic success 1.0 on all 11 (PSL with DrQ-v2 on the wrist camera). At budget=cpu:
+# PSL with SAC on its local state (`PSL (SAC, local state)`) and E2E with SAC on the task's state,
+# 20k agent steps (the suites' cpu budget), 3 seeds (66 runs: ~10 min each on one core at SAC's
+# ~40 updates/s, ~5.5 h with both cores). The pixel version is psl_single_stage_paper. Run it with
+#   python -m bench.reproduce experiment=psl_single_stage hydra/launcher=local
+defaults:
+  - override /budget: cpu
+
+name: psl_single_stage
+budget:
+  eval_episodes: 10
+
+hydra:
+  sweeper:
+    params:
+      task: robosuite/lift,robosuite/door,metaworld/disassemble,kitchen/microwave,kitchen/slide_cabinet,kitchen/light_switch,kitchen/top_left_burner,kitchen/kettle,obstructed/lift,obstructed/push,obstructed/assembly
+      seed: 0,1,2
+
+sweeps:
+  - {task.method: psl, task.obs: local_state, algo: sac}
+  - {algo: sac}
+
+table:
+  - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/door, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: metaworld/disassemble, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/microwave, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/slide_cabinet, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/light_switch, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/top_left_burner, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/kettle, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/lift, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/push, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
+  - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate,
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
+  - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+     metric: stages_completed}
