@@ -21,12 +21,12 @@ hydra:
       task: metaworld/bin_picking,metaworld/assembly,metaworld/hammer
       seed: 0,1,2
 
-# PSL first, then E2E, then SayCan: the order a session short of time would want them in.
+# PSL first, then SayCan (one evaluation each), then E2E.
 sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac}
-  - {algo: sac}
   - {algo: saycan, task.method: psl, task.obs: local_state, plan.prompt: skills,
      psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
+  - {algo: sac}
 
 table_files:
   psl_c2: [C.2]

@@ -139,8 +139,9 @@ class Sequencer:
         if where is None:
             return None
         seq = self.seq
-        if stage.operator == "grasp":
-            return where + [0.0, 0.0, back_off * seq["approach_height"]]
+        if stage.operator == "grasp":   # an object's own height over it, if its data has one
+            height = self.grounding[stage.object].get("approach_height", seq["approach_height"])
+            return where + [0.0, 0.0, back_off * float(height)]
         if stage.operator == "place":
             hanging = np.zeros(3)
             if held is not None:

@@ -22,6 +22,10 @@ skills:
 # peg the body peg; the hammer the body hammer (child of hammerbody), the nail nail_link (in
 # the box hammerblock), pushed in along NailSlideJoint; Bin-Picking's cube is objA (green, in
 # the red bin binA), the goal bin binB (blue).
+# approach_height: OURS, from the official PSL code's Meta-World grasp targets (2 cm above the
+# cube, 3 cm above the wrench, 5 cm above the hammer; planseqlearn/mnm/metaworld_mp_env.py):
+# from seq.approach_height's 8 cm the scripted grasp (algo=saycan) finished no grasp in 25 steps
+# on bin picking (0 of 5 episodes), from 2 cm 3 of 5.
 # saycan_plan: OURS (the paper prints no SayCan plans). The library has no skill that puts the
 # wrench on a peg, so MW-Assembly's skill plan stops at lifting it.
 tasks:
@@ -30,27 +34,27 @@ tasks:
     plan: [["green wrench", "grasp"], ["maroon peg", "place"]]
     saycan_plan: ["grasp wrench", "lift wrench"]          # ours
     objects:
-      "green wrench": {stage: wrench, bodies: [asmbly_peg]}
+      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03}
       "maroon peg": {stage: peg, bodies: [peg]}
   disassemble:
     description: "remove the green wrench from the peg"
     plan: [["green wrench", "grasp"]]
     saycan_plan: ["grasp wrench", "lift wrench"]          # ours
     objects:
-      "green wrench": {stage: wrench, bodies: [asmbly_peg]}
+      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03}
       "peg": {stage: peg, bodies: [peg]}
   hammer:
     description: "use the red hammer to push in the nail"
     plan: [["red hammer", "grasp"], ["nail", "push"]]
     saycan_plan: ["grasp hammer", "hit nail with hammer"]  # ours
     objects:
-      "red hammer": {stage: hammer, bodies: [hammer]}
+      "red hammer": {stage: hammer, bodies: [hammer], approach_height: 0.05}
       "nail": {stage: nail, bodies: [nail_link], joint: NailSlideJoint}
   bin_picking:
     description: "move the cube in the red bin into the blue bin"
     plan: [["cube in red bin", "grasp"], ["blue bin", "place"]]
     saycan_plan: ["grasp cube", "place cube in blue bin"]  # ours
     objects:
-      "cube in red bin": {stage: cube, bodies: [objA]}
+      "cube in red bin": {stage: cube, bodies: [objA], approach_height: 0.02}
       "blue bin": {stage: blue bin, bodies: [binB]}
       "red bin": {stage: red bin, bodies: [binA]}

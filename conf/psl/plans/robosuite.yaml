@@ -16,6 +16,9 @@
 #                   bodies: MuJoCo bodies (env.body_names) whose geoms are the object in the
 #                           segmentation images.
 #                   joint:  for articulated objects, the joint that opening/turning moves.
+#                   approach_height: m above the object's estimated centre that a grasp stage
+#                           starts from, where seq.approach_height (0.08) is too far for the
+#                           learner's 25 steps (Meta-World's hand moves <= 1 cm per step).
 #   stage_operators  (only where the internal operator differs from §G's; none here.)
 #
 # Skills: each maps to the (operator, object) stage it executes; `object: X` is the target the
