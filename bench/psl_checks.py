@@ -49,7 +49,7 @@ def _compose(*overrides):
 def make(task: str, *overrides):
     import algos
     # The scripted skills take longer than PSL's 25 learner steps per stage (Meta-World's hand
-    # moves 1 cm per step): the stage horizon of the SayCan experiment (conf/experiment/psl_saycan).
+    # moves 1 cm per step): the stage horizon of the SayCan rows (conf/experiment/psl_saycan_all).
     cfg = _compose(f"task={task}", "task.method=psl", "task.obs=local_state", "algo=saycan",
                    f"psl.stage_horizon={SCRIPTED_STAGE_HORIZON}", *overrides)
     env = tasks.make(cfg.task, seed=0)

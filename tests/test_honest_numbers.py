@@ -163,13 +163,14 @@ def test_unlike_protocols_are_not_comparable(tmp_path):
 
 
 def test_two_experiments_that_ran_one_config_are_two_rows(tmp_path):
-    for experiment in ("psl_saycan", "psl_saycan_all"):
+    for experiment in ("psl_e2e_state_cpu", "psl_tab_c2"):   # E2E SAC on assembly, in both
         for seed in range(3):
-            write_run(tmp_path, experiment, "metaworld/assembly", "saycan", seed,
+            write_run(tmp_path, experiment, "metaworld/assembly", "sac", seed,
                       {"return_mean": 1.0, "success_rate": 1.0}, goals={"success_rate": "max"})
     board = leaderboard.leaderboard(load_runs(tmp_path))
-    rows = board[(board.task == "metaworld/assembly") & (board.metric == "success_rate")]
-    assert sorted(rows.experiment) == ["psl_saycan", "psl_saycan_all"]
+    rows = board[(board.task == "metaworld/assembly") & (board.metric == "success_rate")
+                 & (board.n_seeds > 0)]
+    assert sorted(rows.experiment) == ["psl_e2e_state_cpu", "psl_tab_c2"]
     assert set(rows.n_seeds) == {3}
 
 

@@ -66,7 +66,7 @@ def test_teleport_and_plan_modes_end_at_the_same_stage_region():
 
 
 def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
-    # as the psl_saycan experiment runs it
+    # as psl_tab_c2 and psl_saycan_all run it
     env, saycan = make("robosuite/lift", "plan.prompt=skills", "psl.stage_horizon=50")
     steps = episode(env, saycan)
     last = steps[-1]

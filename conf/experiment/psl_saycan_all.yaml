@@ -1,12 +1,13 @@
 # @package _global_
 # The SayCan-style baseline (PSL appendix §E.4; algos/saycan.py): the Plan module's skill-library
 # prompt (plans cached in conf/psl/plans: the paper prints none), the Sequencing module from
-# vision, and scripted skills in place of a learner, evaluated over 10 episodes per task on every task
-# with a plan (psl_saycan has Table C.2's three tasks at the appendix's 50 episodes). Nothing is trained: the
-# record is one evaluation (algos.Algorithm.learns = False). One seed: its episodes are the
-# sample, so no verdict is earned (n = 1 seed). The skills get 50 steps per stage, not PSL's 25
-# learner steps (Meta-World's hand moves at most 1 cm per step). Only Table C.2 prints SayCan
-# numbers (MW-BinPick 1.0, MW-Assembly 0.5 ± .08, MW-Hammer 1.0). Run it with
+# vision, and scripted skills in place of a learner, evaluated over 10 episodes per task on every
+# task with a plan (Table C.2's three tasks, with 3 seeds of the appendix's 50 episodes, are in
+# psl_tab_c2). Nothing is trained: the record is one evaluation (algos.Algorithm.learns = False).
+# One seed: its episodes are the sample, so no verdict is earned (n = 1 seed). The skills get 50
+# steps per stage, not PSL's 25 learner steps (Meta-World's hand moves at most 1 cm per step).
+# Only Table C.2 prints SayCan numbers (MW-BinPick 1.0, MW-Assembly 0.5 ± .08, MW-Hammer 1.0).
+# Run it with
 #   python -m bench.reproduce experiment=psl_saycan_all hydra/launcher=local
 defaults:
   - override /budget: cpu

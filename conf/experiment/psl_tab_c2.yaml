@@ -3,7 +3,7 @@
 # budget=cpu: PSL with the CPU-feasible learner, SAC on PSL's local state (`PSL (SAC, local
 # state)`; the paper's PSL is DrQ-v2 on the wrist camera: psl_tab_c2_paper), beside E2E (SAC on
 # the task's state vector, the same 20k agent steps) and the SayCan-style baseline (scripted
-# skills behind the same Plan and Sequencing modules, as psl_saycan, with 3 seeds here), 3 seeds
+# skills behind the same Plan and Sequencing modules, as psl_saycan_all, with 3 seeds here), 3 seeds
 # each. RAPS and TAMP are the paper's numbers only. Run it with
 #   python -m bench.reproduce experiment=psl_tab_c2 hydra/launcher=local
 defaults:
