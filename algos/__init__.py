@@ -28,7 +28,7 @@ ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn":
          "sac": "algos.sac", "sac_cleanrl": "algos.sac", "ppo": "algos.ppo",
          "ppo_linear": "algos.ppo", "ppo_cleanrl": "algos.ppo", "drqv2": "algos.drqv2",
          "hrl_joint": "algos.hierarchical", "hrl_pretrained": "algos.hierarchical",
-         "saycan": "algos.saycan"}
+         "saycan": "algos.saycan", "psl_chain": "algos.psl_chain"}
 
 
 class AlgoConfigError(ValueError):

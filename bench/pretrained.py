@@ -17,25 +17,33 @@ import tasks
 from bench.record import CHECKPOINT, RunRecord
 
 
-def roles(algo_cfg) -> dict[str, str]:
-    """The runs this algo config uses: the roles its module declares that its config names."""
+def roles(algo_cfg) -> dict[str, tuple[str, str | None]]:
+    """The runs this algo config uses: role -> (run folder, the task it must have trained on, or
+    None for any). A role its config gives a list of runs (`algo.stages: [run, run]`) is one role
+    per run, `stages.0`, `stages.1`, ..."""
     declared = getattr(algos.module(algo_cfg["name"]), "PRETRAINED", {})
-    return {role: task for role, task in declared.items() if role in algo_cfg}
+    found = {}
+    for role, task in declared.items():
+        value = algo_cfg.get(role)
+        if OmegaConf.is_list(value) or isinstance(value, list):
+            found.update({f"{role}.{i}": (run, task) for i, run in enumerate(value)})
+        elif role in algo_cfg:
+            found[role] = (value, task)
+    return found
 
 
 def check(algo_cfg, observation_spec=None, action_spec=None) -> None:
     """Reject run folders that cannot give a pretrained policy, before anything is written; given
     the task's spaces, also policies the algorithm cannot use in them (it checks as it builds)."""
-    for role, task in roles(algo_cfg).items():
-        run = algo_cfg.get(role)
-        needs = f"algo.{role} must be the folder of a run on {task} (with config.yaml and a " \
-                f"checkpoint)"
+    for role, (run, task) in roles(algo_cfg).items():
+        needs = (f"algo.{role} must be the folder of a run" + (f" on {task}" if task else "")
+                 + " (with config.yaml and a checkpoint)")
         if not run or not (Path(run) / "config.yaml").exists() or \
                 not (Path(run) / CHECKPOINT).exists():
             raise algos.AlgoConfigError(f"{needs}; {run!r} is not")
         config = OmegaConf.load(Path(run) / "config.yaml")
         trained_on = f"{config.task.family}/{config.task.name}"
-        if trained_on != task:
+        if task and trained_on != task:
             raise algos.AlgoConfigError(f"{needs}; {run} is {config.algo.name} on {trained_on}")
     if observation_spec is not None and roles(algo_cfg):
         with torch.random.fork_rng():   # a trial build: not a draw of the run's random stream
@@ -46,10 +54,12 @@ def load(algo_cfg) -> dict:
     """A builder per run this algo config uses, by role ({} when it uses none): called, it
     rebuilds the run's policy by its own algo config and restores its checkpoint. The algorithm
     calls it where it would build that level, so the run's random stream is drawn as if the level
-    were built there (and records made before the policies were loaded here keep their numbers)."""
+    were built there (and records made before the policies were loaded here keep their numbers).
+    Each builder also carries the run's `observation_spec`, `config` and `run` folder, for an
+    algorithm to check that the policy will see what it was trained on."""
     builders = {}
-    for role in roles(algo_cfg):
-        record = RunRecord(Path(algo_cfg[role]))
+    for role, (run, _) in roles(algo_cfg).items():
+        record = RunRecord(Path(run))
         config = OmegaConf.load(record.dir / "config.yaml")
         env = tasks.make(config.task, seed=0)   # for its spaces
         spaces = (env.observation_spec, env.action_spec)
@@ -60,5 +70,6 @@ def load(algo_cfg) -> dict:
             policy = algos.build(config.algo, *spaces)
             policy.load_state_dict(state)
             return policy
+        build.observation_spec, build.config, build.run = spaces[0], config, str(run)
         builders[role] = build
     return builders

@@ -30,7 +30,7 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [task, algo, seed, experiment, name, progress, threads, logger, algo.nav_run, algo.man_run,
+        exclude_keys: [task, algo, seed, experiment, name, progress, threads, logger, algo.nav_run, algo.man_run, algo.stages,
                        hydra.run.dir, hydra.sweep.dir, hydra/launcher, hydra.launcher.n_jobs]
 
 # Plan-Seq-Learn (tasks/psl/; used by a manipulation task with task.method=psl and by algo=saycan).

@@ -169,3 +169,30 @@ def test_a_part_of_a_body_is_its_geoms_near_the_part_site():
     assert set(part) < set(door) and part
     site = env.scene.data.site_xpos[model.site(handle["part"]["site"]).id]
     assert all(np.linalg.norm(env.scene.data.geom_xpos[g] - site) < 0.15 for g in part)
+
+
+def test_chaining_pretrained_policies_and_refusing_one_that_sees_other_inputs(tmp_path):
+    """Table C.1's runner: PSL policies of finished runs act in the stages of a longer plan, and a
+    policy trained on other inputs (or not under PSL, or too few of them) is one line, exit 2."""
+    def train(name, *overrides):
+        return run_cli("bench.train", "budget=smoke", "progress=false",
+                       f"hydra.run.dir={tmp_path / name}", *overrides)
+    assert train("kettle", "task=kitchen/kettle", *PSL, "algo=sac").returncode == 0
+    assert train("pixels", "task=kitchen/kettle", "task.method=psl", "task.obs=wrist",
+                 "task.image_size=32", "algo=drqv2").returncode == 0
+    assert train("e2e", "task=kitchen/kettle", "algo=sac").returncode == 0
+    kettle = tmp_path / "kettle"
+    chained = train("chain", "task=kitchen/ms3", *PSL, "algo=psl_chain",
+                    f"algo.stages=[{kettle},{kettle},{kettle}]", "budget.eval_episodes=2")
+    assert chained.returncode == 0, chained.stderr[-2000:]
+    rows = (tmp_path / "chain" / "eval.csv").read_text().splitlines()
+    assert len(rows) == 2 and "stage_3_done" in rows[0]   # one evaluation, three stages
+
+    for stages, says in ((f"[{tmp_path / 'pixels'},{kettle},{kettle}]", "was trained on inputs"),
+                         (f"[{tmp_path / 'e2e'},{kettle},{kettle}]", "is not a PSL run"),
+                         (f"[{kettle}]", "one finished PSL run per stage")):
+        refused = train("refused", "task=kitchen/ms3", *PSL, "algo=psl_chain",
+                        f"algo.stages={stages}")
+        assert refused.returncode == 2 and says in refused.stderr, refused.stderr[-2000:]
+        assert len(refused.stderr.strip().splitlines()) == 1, refused.stderr
+        assert not (tmp_path / "refused").exists()

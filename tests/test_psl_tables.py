@@ -134,8 +134,8 @@ def test_every_psl_row_has_its_paper_value_and_a_sweep_that_runs_it(name):
         params = {k: str(v).split(",") for k, v in cfg.hydra.sweeper.params.items()}
         sweeps = [{k: str(v) for k, v in s.items()} for s in (cfg.get("sweeps") or [{}])]
         wanted = spec.get("variant") or {}
-        assert spec["task"] in params["task"], (name, spec)
-        assert any(spec["algo"] in sweep.get("algo", ",".join(params.get("algo", []))).split(",")
+        assert any(spec["task"] in sweep.get("task", ",".join(params.get("task", []))).split(",")
+                   and spec["algo"] in sweep.get("algo", ",".join(params.get("algo", []))).split(",")
                    and all(str(v) in sweep.get(k, ",".join(params.get(k, [])) or
                                                str(OmegaConf.select(cfg, k))).split(",")
                            for k, v in wanted.items())
