@@ -17,6 +17,7 @@ from bench.reference import (
     reference,
 )
 from bench.stats import first_reaching, load_runs, variant_overrides
+from tests.test_honest_numbers import board_row as row
 
 PSL = "task.method=psl,task.obs=local_state"
 
@@ -50,14 +51,6 @@ def runs(tmp_path):
         write_run(tmp_path, "metaworld/assembly", "sac", seed, [0.0, 0.0, 0.2, 0.4],
                   episode_length=500)
     return load_runs(tmp_path)
-
-
-def row(table, **match):
-    rows = table
-    for key, value in match.items():
-        rows = rows[rows[key] == value]
-    assert len(rows) == 1, f"{len(rows)} rows match {match}"
-    return rows.iloc[0]
 
 
 def test_psl_and_e2e_of_one_algorithm_are_two_rows(runs):
