@@ -124,12 +124,17 @@ def test_every_psl_row_has_its_paper_value_and_a_sweep_that_runs_it(name):
         if spec.get("reference_only"):
             continue
         cfg = experiment_config(spec.get("experiment", name))
-        params = {k: str(v).split(",") for k, v in cfg.hydra.sweeper.params.items()}
-        sweeps = [{k: str(v) for k, v in s.items()} for s in (cfg.get("sweeps") or [{}])]
-        wanted = spec.get("variant") or {}
-        assert any(spec["task"] in sweep.get("task", ",".join(params.get("task", []))).split(",")
-                   and spec["algo"] in sweep.get("algo", ",".join(params.get("algo", []))).split(",")
-                   and all(str(v) in sweep.get(k, ",".join(params.get(k, [])) or
-                                               str(OmegaConf.select(cfg, k))).split(",")
-                           for k, v in wanted.items())
-                   for sweep in sweeps), (name, spec)
+        wanted = {"task": spec["task"], "algo": spec["algo"], **(spec.get("variant") or {})}
+        assert any(_sweep_runs(cfg, sweep, wanted) for sweep in cfg.get("sweeps") or [{}]), \
+            (name, spec)
+
+
+def _sweep_runs(cfg, sweep, wanted: dict) -> bool:
+    """Whether one sweep of an experiment runs the config `wanted` names: each key's values are
+    the sweep's, else the experiment's swept ones, else its config's."""
+    params = cfg.hydra.sweeper.params
+    for key, value in wanted.items():
+        values = sweep.get(key) or params.get(key) or OmegaConf.select(cfg, key)
+        if str(value) not in str(values).split(","):
+            return False
+    return True
