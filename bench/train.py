@@ -15,6 +15,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from bench.config import CONF_DIR, ConfigError, validate_command_line
 from bench.runner import train
+from tasks.render import RenderError
 
 
 def variant_folder(override_dirname: str) -> str:
@@ -135,6 +136,9 @@ def cli() -> None:
     except ConfigError as error:
         print(f"error: {error}", file=sys.stderr)
         sys.exit(2)
+    except RenderError as error:   # building the task to check it: this machine's GL, not input
+        print(f"error: {error}", file=sys.stderr)
+        sys.exit(1)
     main()
 
 

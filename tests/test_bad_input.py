@@ -194,3 +194,19 @@ def test_a_renderer_that_cannot_open_names_the_gl_backend_and_what_to_try(monkey
     message = str(raised.value)
     assert "\n" not in message and "MUJOCO_GL=egl (gladLoadGL error)" in message
     assert "MUJOCO_GL=osmesa" in message and "resume" in message
+
+
+def test_a_renderer_that_cannot_open_before_a_run_is_one_line(monkeypatch, tmp_path):
+    # checking a pixel task builds it, and with it its renderer: before anything is written
+    from tasks import render
+
+    def no_context(*args, **kwargs):
+        raise RuntimeError("gladLoadGL error")
+
+    monkeypatch.setattr(render.mujoco, "Renderer", no_context)   # run_cli forks this process
+    result = run_cli("bench.train", "task=obstructed/push", "task.obs=wrist+fixed",
+                     "task.image_size=48", "algo=drqv2", "budget=smoke",
+                     f"hydra.run.dir={tmp_path / 'run'}")
+    assert result.returncode == 1, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "MUJOCO_GL" in result.stderr
+    assert not (tmp_path / "run").exists()
