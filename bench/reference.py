@@ -190,6 +190,8 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
            "note": spec.get("note", "")}
     if spec.get("reference_only"):   # a method this suite does not run: the paper's number only
         row["verdict"], row["note"] = "reference_only", spec["reference_only"]
+    elif mine.empty:   # nothing of this config ran (yet), with a paper value or without
+        row["verdict"] = "not_run"
     elif not values and row["arrival"] == 0.0:
         row["note"] = row["note"] or ("no run got there" if "reach" in spec
                                       else "no episode arrived: no value to compare")

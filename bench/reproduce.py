@@ -87,8 +87,11 @@ def _steps(value) -> str:
             else f"{value:g}")
 
 
-def to_markdown(table: pd.DataFrame, name: str) -> str:
+def to_markdown(table: pd.DataFrame, name: str, experiment: str | None = None) -> str:
     lines = [f"# {name}: ours vs paper", "", LEGEND, "",
+             f"Rerun: `python -m bench.reproduce experiment={experiment or name}` (the "
+             f"experiment's config, conf/experiment/, says what it runs and how long it takes).",
+             "",
              ("| task | algo | metric | protocol (ours / paper) | paper | ours IQM [95% CI] "
               "| mean | n | failed | arrival | env steps (ours / paper = fraction) | verdict |"),
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -138,10 +141,13 @@ def main(argv=None) -> int:
     if runs_dir.is_dir():  # also under --no-run: runs stopped mid-way (to resume) are recorded too
         collect_records(runs_dir, records_dir)
     # every experiment's records: a row may set this experiment's runs beside another's
-    runs = load_runs(args.root / "records") if records_dir.is_dir() else pd.DataFrame()
-    if runs.empty or not (runs.experiment == name).any():
-        print(f"error: no records under {records_dir}", file=sys.stderr)
-        return 2
+    runs = load_runs(args.root / "records")
+    if not (runs.experiment == name).any():
+        if not args.no_run:
+            print(f"error: no records under {records_dir}", file=sys.stderr)
+            return 2
+        # nothing run yet (a GPU experiment): its table says so, row by row
+        print(f"{name}: no records under {records_dir}; every row is not_run", file=sys.stderr)
     table = experiment_table(name, runs)
     tables_dir = args.root / "tables"
     atomic_write(tables_dir / f"{name}.csv", table.to_csv(index=False))
@@ -151,7 +157,7 @@ def main(argv=None) -> int:
     for file, paper_tables in experiment_table_files(name).items():
         part = table[[paper_table_of(spec) in paper_tables for spec in specs]]
         atomic_write(tables_dir / f"{file}.csv", part.to_csv(index=False))
-        atomic_write(tables_dir / f"{file}.md", to_markdown(part, file))
+        atomic_write(tables_dir / f"{file}.md", to_markdown(part, file, name))
     leaderboard.main(["--records", str(args.root / "records"), "--out",
                       str(args.root / "leaderboard.csv")])
     plots.main(["--records", str(args.root / "records"), "--out", str(args.plots)])

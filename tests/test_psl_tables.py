@@ -50,6 +50,8 @@ def runs(tmp_path):
         # E2E, 500-step episodes, reaches its own final 0.4 at 3k steps
         write_run(tmp_path, "metaworld/assembly", "sac", seed, [0.0, 0.0, 0.2, 0.4],
                   episode_length=500)
+        # PSL on hammer never gets to 0.9
+        write_run(tmp_path, "metaworld/hammer", "sac", seed, [0.0, 0.1, 0.2], variant=PSL)
     return load_runs(tmp_path)
 
 
@@ -86,7 +88,11 @@ def test_time_to_reach_counts_the_runs_that_got_there(runs):
     assert e2e["mean"] == 3000 and e2e.arrival == 1.0
     never = row(table, task="metaworld/hammer", label="PSL (SAC, local state)",
                 metric="episodes to success_rate >= 0.9")
-    assert never.verdict == "no_reference" and never.n_seeds == 0
+    assert never.verdict == "no_reference" and never.n_seeds == 0 and never.arrival == 0.0
+    assert never.note == "no run got there"
+    unrun = row(table, task="metaworld/bin_picking", label="PSL (SAC, local state)",
+                metric="episodes to success_rate >= 0.9")
+    assert unrun.verdict == "not_run" and unrun.n_seeds == 0
 
 
 def test_first_reaching():
@@ -106,7 +112,8 @@ def test_psl_curves_are_drawn_per_config_against_trials_too(runs, tmp_path):
     assert plots._label(labels, "metaworld/assembly", "sac", PSL) == "PSL (SAC, local state)"
     assert plots._label(labels, "metaworld/assembly", "sac", "") == "E2E (SAC, state)"
     written = plots.learning_curves(runs, tmp_path / "plots")
-    assert [p.name for p in written] == ["metaworld_assembly_curves.png"]
+    assert [p.name for p in written] == ["metaworld_assembly_curves.png",
+                                         "metaworld_hammer_curves.png"]
 
 
 PSL_EXPERIMENTS = sorted(name for name in experiment_tables() if name.startswith("psl_"))
