@@ -89,8 +89,8 @@ def _steps(value) -> str:
 
 def to_markdown(table: pd.DataFrame, name: str, experiment: str | None = None) -> str:
     lines = [f"# {name}: ours vs paper", "", LEGEND, "",
-             f"Rerun: `python -m bench.reproduce experiment={experiment or name}` (the "
-             f"experiment's config, conf/experiment/, says what it runs and how long it takes).",
+             (f"Rerun: `python -m bench.reproduce experiment={experiment or name}` (the "
+              f"experiment's config, conf/experiment/, says what it runs and how long it takes)."),
              "",
              ("| task | algo | metric | protocol (ours / paper) | paper | ours IQM [95% CI] "
               "| mean | n | failed | arrival | env steps (ours / paper = fraction) | verdict |"),
