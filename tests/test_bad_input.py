@@ -10,7 +10,7 @@ CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
     "algo=nope":
         "unknown algo 'nope'; valid: dqn, drqv2, hrl_joint, hrl_pretrained, ppo, ppo_cleanrl, "
-        "ppo_linear, qlearning, random, sac, sac_cleanrl, saycan",
+        "ppo_linear, psl_chain, qlearning, random, sac, sac_cleanrl, saycan",
     "budget=nope": "unknown budget 'nope'; valid: cpu, paper, smoke",
     "seed=abc": "seed must be an integer >= 0, got 'abc'",
     "seed=1 seed=2": "seed is given twice (1 and 2); give it once",
