@@ -122,6 +122,9 @@ def main(argv=None) -> int:
     parser.add_argument("--plots", type=Path, default=PROJECT_ROOT / "plots")
     parser.add_argument("--no-run", action="store_true",
                         help="train nothing: collect the runs there are, rebuild tables and plots")
+    parser.add_argument("--tables-only", action="store_true",
+                        help="rebuild this experiment's tables, not the leaderboard and plots "
+                             "(to regenerate many experiments, then those once)")
     args = parser.parse_args(argv)
     names = [o.split("=", 1)[1] for o in args.overrides if o.startswith("experiment=")]
     tables = experiment_tables()
@@ -158,6 +161,8 @@ def main(argv=None) -> int:
         part = table[[paper_table_of(spec) in paper_tables for spec in specs]]
         atomic_write(tables_dir / f"{file}.csv", part.to_csv(index=False))
         atomic_write(tables_dir / f"{file}.md", to_markdown(part, file, name))
+    if args.tables_only:
+        return 0
     leaderboard.main(["--records", str(args.root / "records"), "--out",
                       str(args.root / "leaderboard.csv")])
     plots.main(["--records", str(args.root / "records"), "--out", str(args.plots)])
