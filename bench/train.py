@@ -59,8 +59,8 @@ def config_changes(old: DictConfig, new: DictConfig, prefix: str = "") -> list[s
 
 
 # Settings of the machine (threads, progress) or of how results are reported and scheduled
-# (table, sweeps), not of the run: a run may resume with others.
-RESOURCE_KEYS = ("progress", "threads", "table", "sweeps")
+# (table, table_files, sweeps), not of the run: a run may resume with others.
+RESOURCE_KEYS = ("progress", "threads", "table", "table_files", "sweeps")
 
 
 def hold_run_folder(run_dir: Path):
