@@ -95,7 +95,7 @@ def main(cfg: DictConfig) -> None:
     saved = run_dir / "config.yaml"
     if saved.exists():  # resuming: the folder must hold this very run, not another config's
         changed = [k for k in config_changes(OmegaConf.load(saved), OmegaConf.create(
-            OmegaConf.to_container(cfg, resolve=True))) if k not in RESOURCE_KEYS]
+            OmegaConf.to_container(cfg, resolve=True))) if k.split(".")[0] not in RESOURCE_KEYS]
         if changed:
             print(f"error: {run_dir} holds a run with a different config ({', '.join(changed)}); "
                   "pick another name=... or remove that folder", file=sys.stderr)
