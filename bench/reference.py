@@ -167,7 +167,9 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
         goal, metric = "min", f"{spec.get('x', 'env_steps')} to {metric} >= {reach_text(spec)}"
     est = estimate(values) if values else None
     row = {"task": spec["task"], "algo": spec["algo"], "label": spec.get("label", spec["algo"]),
-           "variant": variant_text(spec.get("variant", "")),
+           # a row naming its variant by overrides shows the variant its runs have
+           "variant": (mine.variant.iloc[0] if len(mine) and isinstance(spec.get("variant"), dict)
+                       else variant_text(spec.get("variant", ""))),
            "metric": metric, "protocol": protocol,
            "goal": goal, "n_seeds": len(values),
            "n_failed": int(mine.status.isin(["failed", "diverged"]).sum()),

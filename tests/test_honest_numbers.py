@@ -176,7 +176,8 @@ def test_two_experiments_that_ran_one_config_are_two_rows(tmp_path):
 
 def test_every_paper_value_in_a_table_is_in_the_leaderboard():
     """One mapping: the committed leaderboard has a row, with its paper value, for every row of
-    every committed table."""
+    every committed table that has runs (an experiment not run yet, a GPU one, has a table of
+    `not_run` rows and no records for the leaderboard to read)."""
     root = Path(__file__).resolve().parents[1] / "results"
     board = pd.read_csv(root / "leaderboard.csv")
     keys = set(zip(board.task, board.algo, board.variant.fillna(""), board.metric,
@@ -184,7 +185,8 @@ def test_every_paper_value_in_a_table_is_in_the_leaderboard():
     for table in (root / "tables").glob("*.csv"):
         rows = pd.read_csv(table)
         assert "protocol" in rows, f"{table.name} is not a table of bench.reference.compare rows"
-        for r in rows[rows.paper_value.notna()].itertuples():
+        ran = rows.n_seeds.gt(0) | ~rows.verdict.isin(["not_run", "reference_only"])
+        for r in rows[rows.paper_value.notna() & ran].itertuples():
             variant = r.variant if isinstance(r.variant, str) else ""
             assert (r.task, r.algo, variant, r.metric, r.protocol,
                     round(r.paper_value, 6)) in keys, (table.name, r.task, r.algo, r.metric)

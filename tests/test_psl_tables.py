@@ -63,7 +63,8 @@ def test_psl_and_e2e_of_one_algorithm_are_two_rows(runs):
     assert psl.n_seeds == e2e.n_seeds == 3
     assert psl["mean"] == pytest.approx((1.0 + 1.0 + 0.8) / 3) and e2e["mean"] == pytest.approx(0.4)
     assert psl.paper_value == 1.0 and e2e.paper_value == 0.4
-    assert e2e.verdict == psl.verdict == "reproduced"   # 1.0 is inside [0.8, 1.0]
+    # the paper's PSL and E2E learn from pixels with DrQ-v2: declared not comparable
+    assert e2e.verdict == psl.verdict == "not_comparable" and "DrQ-v2" in psl.note
 
 
 def test_raps_and_tamp_are_reference_only_with_the_reason(runs):

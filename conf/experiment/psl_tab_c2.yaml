@@ -34,20 +34,26 @@ table_files:
 table:
   # PSL: final success, per-stage success, and how fast it gets there (Fig. C.3's x-axes)
   - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl},
-     label: "PSL (SAC, local state)", metric: success_rate,
+     label: "PSL (SAC, local state)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
   - {task: metaworld/assembly, algo: sac, variant: {task.method: psl},
-     label: "PSL (SAC, local state)", metric: success_rate,
+     label: "PSL (SAC, local state)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
   - {task: metaworld/hammer, algo: sac, variant: {task.method: psl},
-     label: "PSL (SAC, local state)", metric: success_rate,
+     label: "PSL (SAC, local state)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
   # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
-  - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
+  - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
+     note: "SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera",
      paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-BinPick, metric: success_rate}}
-  - {task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
+  - {task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
+     note: "SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera",
      paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-Assembly, metric: success_rate}}
-  - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate,
+  - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
+     note: "SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera",
      paper: {source: psl_appendix, table: C.2, method: E2E, task: MW-Hammer, metric: success_rate}}
   - {task: metaworld/bin_picking, algo: saycan, variant: {plan.prompt: skills}, label: SayCan, metric: success_rate,
      paper: {source: psl_appendix, table: C.2, method: SayCan, task: MW-BinPick, metric: success_rate}}
