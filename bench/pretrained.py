@@ -57,8 +57,11 @@ def load(algo_cfg) -> dict:
     were built there (and records made before the policies were loaded here keep their numbers).
     Each builder also carries the run's `observation_spec`, `config` and `run` folder, for an
     algorithm to check that the policy will see what it was trained on."""
-    builders = {}
+    builders, built = {}, {}
     for role, (run, _) in roles(algo_cfg).items():
+        if str(run) in built:   # one run in several roles (a chain reusing a stage's policy)
+            builders[role] = built[str(run)]
+            continue
         record = RunRecord(Path(run))
         config = OmegaConf.load(record.dir / "config.yaml")
         env = tasks.make(config.task, seed=0)   # for its spaces
@@ -71,5 +74,5 @@ def load(algo_cfg) -> dict:
             policy.load_state_dict(state)
             return policy
         build.observation_spec, build.config, build.run = spaces[0], config, str(run)
-        builders[role] = build
+        builders[role] = built[str(run)] = build
     return builders
