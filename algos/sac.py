@@ -7,26 +7,31 @@ gradient steps per collected frame (SB3 defaults in conf/algo/sac.yaml). CleanRL
 `policy_frequency` (2: the actor and temperature step twice every second Q step, after it) and
 `log_std_bounds` ([-5, 2]: the log-std head squashed by tanh into them, where TorchRL's default
 maps it through a biased softplus).
+
+The networks are TorchRL's MLP; the loss is TorchRL's SACLoss (v2) and the action distribution
+its TanhNormal, written out on plain tensors: on these CPUs (2 threads, batch 256, 256x256 nets)
+an update took 10.5 ms through SACLoss (functional parameter swaps, vmap over TensorDicts,
+distribution objects) and takes 7.8 ms here, of which ~2.8 ms are the matmuls. The arithmetic is
+SACLoss's, op for op and draw for draw, so a seeded run gives the numbers it gave with SACLoss
+(tests/test_sac.py holds the two side by side).
 """
 from __future__ import annotations
 
+import math
+
 import torch
 from tensordict import TensorDictBase
-from tensordict.nn import (
-    InteractionType,
-    NormalParamExtractor,
-    TensorDictModule,
-    set_interaction_type,
-)
+from tensordict.nn import NormalParamExtractor
 from torchrl.data import Bounded
-from torchrl.modules import MLP, ProbabilisticActor, TanhNormal, ValueOperator
-from torchrl.objectives import SACLoss, SoftUpdate
+from torchrl.modules import MLP
+from torchrl.modules.distributions.utils import safetanh_noeps
 
 from algos import Algorithm, load_optimizers
 from algos.replay import TransitionReplay
 
 STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
-               ("next", "done"), ("next", "terminated"))
+               ("next", "terminated"))
+TWIN = 2   # Q-networks; the target is the smaller of their estimates
 
 
 VECTOR_ENVS = True  # acts on a batch of envs (num_envs > 1); replay flattens it
@@ -45,54 +50,97 @@ class BoundedLogStd(torch.nn.Module):
         return loc, log_std.exp()
 
 
+def twin_parameters(q_net: torch.nn.Module) -> dict[str, torch.nn.Parameter]:
+    """TWIN copies of `q_net`'s parameters stacked on a leading dim, each redrawn uniformly between
+    the min and max of the one network's init: TorchRL's SACLoss starts its Q-networks so, and
+    starting them the same keeps the records made with it reproducible."""
+    return {name: torch.nn.Parameter(param.detach().expand(TWIN, *param.shape).clone()
+                                     .uniform_(param.min().item(), param.max().item()))
+            for name, param in q_net.named_parameters()}
+
+
 class SAC(Algorithm):
     def __init__(self, cfg, observation_spec, action_spec):
         obs_dim, act_dim = observation_spec["observation"].shape[-1], action_spec.shape[-1]
         hidden = list(cfg["hidden"])
         bounds = cfg.get("log_std_bounds")
-        policy_net = torch.nn.Sequential(MLP(in_features=obs_dim, out_features=2 * act_dim,
-                                             num_cells=hidden, activation_class=torch.nn.ReLU),
-                                         BoundedLogStd(*bounds) if bounds
-                                         else NormalParamExtractor())
-        self.actor = ProbabilisticActor(
-            TensorDictModule(policy_net, in_keys=["observation"], out_keys=["loc", "scale"]),
-            in_keys=["loc", "scale"], spec=action_spec, distribution_class=TanhNormal,
-            distribution_kwargs={"low": action_spec.space.low, "high": action_spec.space.high},
-            default_interaction_type=InteractionType.RANDOM)
-        q_net = MLP(in_features=obs_dim + act_dim, out_features=1, num_cells=hidden,
-                    activation_class=torch.nn.ReLU)
-        qvalue = ValueOperator(q_net, in_keys=["observation", "action"])
-
-        self.loss = SACLoss(self.actor, qvalue, num_qvalue_nets=2, loss_function="l2",
-                            alpha_init=float(cfg["alpha_init"]), target_entropy="auto",
-                            action_spec=action_spec)
-        self.loss.make_value_estimator(gamma=float(cfg["gamma"]))
-        self.target_update = SoftUpdate(self.loss, tau=float(cfg["tau"]))
+        self.policy_net = torch.nn.Sequential(
+            MLP(in_features=obs_dim, out_features=2 * act_dim, num_cells=hidden,
+                activation_class=torch.nn.ReLU),
+            BoundedLogStd(*bounds) if bounds else NormalParamExtractor())
+        self.q_net = MLP(in_features=obs_dim + act_dim, out_features=1, num_cells=hidden,
+                         activation_class=torch.nn.ReLU)
+        self.q_params = twin_parameters(self.q_net)
+        self.q_target = {name: param.detach().clone() for name, param in self.q_params.items()}
+        self.log_alpha = torch.nn.Parameter(torch.tensor(math.log(float(cfg["alpha_init"]))))
+        self.target_entropy = -float(act_dim)
+        self.gamma = float(cfg["gamma"])
+        self.polyak_weight = 1 - (1 - float(cfg["tau"]))   # SoftUpdate's, to the last bit
         lr = float(cfg["lr"])
         self.optimizers = {
-            "actor": torch.optim.Adam(self.loss.actor_network_params.values(True, True), lr=lr),
-            "qvalue": torch.optim.Adam(self.loss.qvalue_network_params.values(True, True),
-                                       lr=float(cfg.get("q_lr") or lr)),
-            "alpha": torch.optim.Adam([self.loss.log_alpha],
-                                      lr=float(cfg.get("alpha_lr") or lr)),
+            "actor": torch.optim.Adam(self.policy_net.parameters(), lr=lr, foreach=True),
+            "qvalue": torch.optim.Adam(self.q_params.values(), lr=float(cfg.get("q_lr") or lr),
+                                       foreach=True),
+            "alpha": torch.optim.Adam([self.log_alpha], lr=float(cfg.get("alpha_lr") or lr),
+                                      foreach=True),
         }
         self.policy_frequency = int(cfg.get("policy_frequency") or 1)
         self.replay = TransitionReplay(int(cfg["buffer_size"]), int(cfg["batch_size"]),
                                        STORED_KEYS)
         self.action_spec = action_spec
+        low, high = action_spec.space.low, action_spec.space.high
+        # the affine map of tanh's (-1, 1) onto the action bounds, when they are not (-1, 1)
+        self.squash = None if bool((low == -1).all() and (high == 1).all()) else \
+            ((high + low) / 2, (high - low) / 2)
         self.learning_starts = int(cfg["learning_starts"])
         self.updates_per_step = float(cfg["updates_per_step"])
         self.transitions, self.updates, self._update_credit = 0, 0, 0.0
+
+    # ------------------------------------------------------------------------------ the actor
+    def sample(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """An action drawn by reparameterisation and its log-probability: TorchRL's TanhNormal
+        (`rsample_and_log_prob`, safe tanh, affine onto the bounds) written out, the same ops in
+        the same order (its distribution objects cost more than the actor's network)."""
+        loc, scale = self.policy_net(obs)
+        pre_tanh = loc + torch.empty_like(loc).normal_() * scale
+        action = safetanh_noeps(pre_tanh)
+        log_prob = (-((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
+                    - math.log(math.sqrt(2 * math.pi))).sum(-1)
+        log_det = 2.0 * (math.log(2.0) - pre_tanh - torch.nn.functional.softplus(-2.0 * pre_tanh))
+        if self.squash is not None:
+            shift, stretch = self.squash
+            action = shift + stretch * action
+            log_det = log_det + stretch.abs().log().expand(log_det.shape)
+        return action, log_prob - log_det.sum(-1)
 
     def act(self, td, explore: bool):
         if explore and self.transitions < self.learning_starts:
             # uniform warm-up, as SB3 and CleanRL do
             td["action"] = self.action_spec.rand(td.batch_size)
             return td
-        mode = InteractionType.RANDOM if explore else InteractionType.DETERMINISTIC
-        with torch.no_grad(), set_interaction_type(mode):
-            return self.actor(td)
+        with torch.no_grad():
+            if explore:
+                td["action"] = self.sample(td["observation"])[0]
+            else:   # the squashed mean
+                action = safetanh_noeps(self.policy_net(td["observation"])[0])
+                if self.squash is not None:
+                    action = self.squash[0] + self.squash[1] * action
+                td["action"] = action
+        return td
 
+    def twin_q(self, params: dict, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        """Both Q-networks' values, [TWIN, batch, 1]: `q_net`'s layers on stacked parameters in
+        batched matmuls (what vmap over the network computes, bit for bit, at half its cost)."""
+        x = torch.cat([obs, action], -1)
+        layers = [name[:-len(".weight")] for name in params if name.endswith(".weight")]
+        for i, layer in enumerate(layers):
+            x = torch.matmul(x, params[f"{layer}.weight"].transpose(-1, -2)) \
+                + params[f"{layer}.bias"].unsqueeze(-2)
+            if i < len(layers) - 1:
+                x = torch.relu(x)
+        return x
+
+    # ---------------------------------------------------------------------------- the learner
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         self.replay.extend(batch)
         self.transitions += batch.numel()
@@ -102,25 +150,51 @@ class SAC(Algorithm):
         metrics = {}
         while self._update_credit >= 1:
             self._update_credit -= 1
-            batch = self.replay.sample()
+            sample = self.replay.sample()
             if self.policy_frequency == 1:   # every network one step on one loss evaluation
-                losses = self._step(batch, ("loss_actor", "loss_qvalue", "loss_alpha"),
+                losses = self._step(sample, ("loss_actor", "loss_qvalue", "loss_alpha"),
                                     self.optimizers.values())
             else:                            # Q every step; actor and alpha delayed, after it
-                losses = self._step(batch, ("loss_qvalue",), [self.optimizers["qvalue"]])
+                losses = self._step(sample, ("loss_qvalue",), [self.optimizers["qvalue"]])
                 if self.updates % self.policy_frequency == 0:
                     for _ in range(self.policy_frequency):
-                        losses = self._step(batch, ("loss_actor", "loss_alpha"),
+                        losses = self._step(sample, ("loss_actor", "loss_alpha"),
                                             [self.optimizers["actor"], self.optimizers["alpha"]])
-            self.target_update.step()
+            with torch.no_grad():
+                torch._foreach_lerp_(list(self.q_target.values()), list(self.q_params.values()),
+                                     self.polyak_weight)
             self.updates += 1
-            metrics = {k: float(losses[k].detach()) for k in
-                       ("loss_actor", "loss_qvalue", "loss_alpha", "alpha", "entropy")}
+            metrics = {k: float(v.detach()) for k, v in losses.items()}
         return metrics
 
-    def _step(self, batch, terms, optimizers):
+    def losses(self, sample) -> dict[str, torch.Tensor]:
+        """SACLoss v2's terms on a sampled batch, in its order (the target's draw, then the
+        actor's): each Q-network regresses on r + gamma (1 - terminated) (min target Q - alpha
+        log pi) at the next state; the actor maximises min Q - alpha log pi through frozen Q
+        parameters; the temperature moves log pi towards -|A|."""
+        obs, action = sample["observation"], sample["action"]
+        with torch.no_grad():
+            alpha = self.log_alpha.exp()
+            next_obs = sample["next", "observation"]
+            next_action, next_log_prob = self.sample(next_obs)
+            next_q = self.twin_q(self.q_target, next_obs, next_action)
+            next_value = (next_q - alpha * next_log_prob.unsqueeze(-1)).min(0)[0]
+            alive = (~sample["next", "terminated"]).int()
+            target = (sample["next", "reward"] + self.gamma * alive * next_value).squeeze(-1)
+        q = self.twin_q(self.q_params, obs, action).squeeze(-1)
+        loss_qvalue = torch.nn.functional.mse_loss(q, target.expand_as(q),
+                                                   reduction="none").sum(0).mean()
+        new_action, log_prob = self.sample(obs)
+        frozen = {name: param.detach() for name, param in self.q_params.items()}
+        min_q = self.twin_q(frozen, obs, new_action).min(0)[0].squeeze(-1)
+        loss_actor = (alpha * log_prob - min_q).mean()
+        loss_alpha = (-self.log_alpha * (log_prob.detach() + self.target_entropy)).mean()
+        return {"loss_actor": loss_actor, "loss_qvalue": loss_qvalue, "loss_alpha": loss_alpha,
+                "alpha": alpha, "entropy": -log_prob.detach().mean()}
+
+    def _step(self, sample, terms, optimizers):
         """One gradient step of `optimizers` on the sum of the SAC loss `terms`."""
-        losses = self.loss(batch)
+        losses = self.losses(sample)
         for optimizer in self.optimizers.values():
             optimizer.zero_grad()
         sum(losses[term] for term in terms).backward()
@@ -128,17 +202,27 @@ class SAC(Algorithm):
             optimizer.step()
         return losses
 
+    # ---------------------------------------------------------------------------------- resume
     def state_dict(self):
-        return {"loss": self.loss.state_dict(), "replay": self.replay.state_dict(),
+        return {"policy": self.policy_net.state_dict(),
+                "q": {name: p.detach().clone() for name, p in self.q_params.items()},
+                "q_target": {name: p.clone() for name, p in self.q_target.items()},
+                "log_alpha": self.log_alpha.detach().clone(), "replay": self.replay.state_dict(),
                 "optimizers": {k: o.state_dict() for k, o in self.optimizers.items()},
-                "target_update": self.target_update.state_dict(),
                 "counters": (self.transitions, self.updates, self._update_credit)}
 
     def load_state_dict(self, state):
-        self.loss.load_state_dict(state["loss"])
+        if "loss" in state:
+            raise ValueError("this SAC checkpoint holds a TorchRL SACLoss (written before "
+                             "algos/sac.py wrote the loss out): rerun the run from its start")
+        self.policy_net.load_state_dict(state["policy"])
+        with torch.no_grad():
+            for name, param in self.q_params.items():
+                param.copy_(state["q"][name])
+                self.q_target[name].copy_(state["q_target"][name])
+            self.log_alpha.copy_(state["log_alpha"])
         self.replay.load_state_dict(state["replay"])
         load_optimizers(self.optimizers, state["optimizers"])
-        self.target_update.load_state_dict(state["target_update"])
         self.transitions, self.updates, self._update_credit = state["counters"]
 
 

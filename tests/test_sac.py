@@ -27,7 +27,7 @@ def test_the_log_std_head_is_squashed_into_its_bounds():
     loc, scale = BoundedLogStd(-5.0, 2.0)(torch.tensor([[0.3, -1e4, 0.0, 1e4]]))
     torch.testing.assert_close(loc, torch.tensor([[0.3, -1e4]]))
     torch.testing.assert_close(scale.log(), torch.tensor([[-1.5, 2.0]]))   # tanh(0)=0: mid-range
-    assert _sac("sac_cleanrl").actor.module[0].module[-1].__class__ is BoundedLogStd
+    assert _sac("sac_cleanrl").policy_net[-1].__class__ is BoundedLogStd
 
 
 def _steps(optimizer) -> int:
@@ -53,3 +53,66 @@ def test_sb3_settings_step_every_network_once_per_update():
     for _ in range(3):
         sac.update(_batch())
     assert {_steps(o) for o in sac.optimizers.values()} == {3}
+
+
+def _sacloss_beside(sac):
+    """TorchRL's SACLoss around `sac`'s own networks and parameters, as algos/sac.py used it."""
+    from tensordict.nn import InteractionType, TensorDictModule
+    from torchrl.modules import ProbabilisticActor, TanhNormal, ValueOperator
+    from torchrl.objectives import SACLoss
+    spec = sac.action_spec
+    actor = ProbabilisticActor(
+        TensorDictModule(sac.policy_net, in_keys=["observation"], out_keys=["loc", "scale"]),
+        in_keys=["loc", "scale"], spec=spec, distribution_class=TanhNormal,
+        distribution_kwargs={"low": spec.space.low, "high": spec.space.high},
+        default_interaction_type=InteractionType.RANDOM)
+    loss = SACLoss(actor, ValueOperator(sac.q_net, in_keys=["observation", "action"]),
+                   num_qvalue_nets=2, loss_function="l2", alpha_init=1.0, target_entropy="auto",
+                   action_spec=spec)
+    loss.make_value_estimator(gamma=sac.gamma)
+    with torch.no_grad():
+        online = loss.qvalue_network_params.flatten_keys(".")
+        target = loss.target_qvalue_network_params.flatten_keys(".")
+        for name, param in sac.q_params.items():
+            online["module." + name].data.copy_(param)
+            target["module." + name].data.copy_(sac.q_target[name])
+        loss.log_alpha.copy_(sac.log_alpha)
+    return loss
+
+
+def test_the_loss_is_torchrls_sacloss_to_the_last_bit():
+    """The SAC loss written out on tensors gives SACLoss's values and gradients exactly (the
+    committed SAC records were made with SACLoss), on bounds that are (-1, 1) and that are not."""
+    for low in (-1.0, -2.0):
+        sac = _sac("sac")
+        sac.action_spec = Bounded(low, 1.0, shape=(2,))
+        sac.squash = None if low == -1.0 else (torch.full((2,), (1 + low) / 2),
+                                               torch.full((2,), (1 - low) / 2))
+        with torch.no_grad():   # targets apart from the online twins, as after some updates
+            for target in sac.q_target.values():
+                target.add_(0.01 * torch.randn_like(target))
+        sacloss, batch = _sacloss_beside(sac), _batch(16)
+        torch.manual_seed(3)
+        ours = sac.losses(batch.clone())
+        torch.manual_seed(3)
+        theirs = sacloss(batch.clone())
+        for key in ("loss_actor", "loss_qvalue", "loss_alpha", "alpha", "entropy"):
+            assert torch.equal(ours[key], theirs[key]), key
+        sum(ours[k] for k in ("loss_actor", "loss_qvalue", "loss_alpha")).backward()
+        theirs_grads = torch.autograd.grad(
+            theirs["loss_actor"] + theirs["loss_qvalue"] + theirs["loss_alpha"],
+            [*sacloss.actor_network_params.values(True, True),
+             *sacloss.qvalue_network_params.values(True, True), sacloss.log_alpha])
+        ours_grads = [*(p.grad for p in sac.policy_net.parameters()),
+                      *(p.grad for p in sac.q_params.values()), sac.log_alpha.grad]
+        assert len(ours_grads) == len(theirs_grads)
+        for mine, reference in zip(ours_grads, theirs_grads):
+            assert torch.equal(mine, reference)
+
+
+def test_a_deterministic_action_is_the_squashed_mean():
+    sac = _sac("sac")
+    obs = torch.randn(5, 3)
+    loc, _ = sac.policy_net(obs)
+    action = sac.act(TensorDict({"observation": obs}, [5]), explore=False)["action"]
+    torch.testing.assert_close(action, torch.tanh(loc).detach(), atol=1e-6, rtol=0)
