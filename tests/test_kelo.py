@@ -261,14 +261,19 @@ def test_hierarchy_runs_options_for_n_low_steps_and_pays_the_high_level_its_shar
     assert all(np.isfinite(list(metrics.values())))
 
 
+# smoke runs with short episodes: the pipeline, not the learning (whole-body evaluations are 2000
+# steps otherwise)
+SHORT = ("task.max_episode_steps=100", "task.eval_max_episode_steps=100")
+
+
 def test_pretrained_hierarchy_runs_over_finished_low_level_runs(tmp_path):
     for task in ("navigation", "manipulation"):
-        done = run_cli("bench.train", f"task=kelo/{task}", "algo=ppo", "budget=smoke",
+        done = run_cli("bench.train", f"task=kelo/{task}", "algo=ppo", "budget=smoke", *SHORT,
                        "progress=false", f"hydra.run.dir={tmp_path / task}")
         assert done.returncode == 0, done.stderr[-2000:]
     run = tmp_path / "whole_body"
     result = run_cli("bench.train", "task=kelo/whole_body", "algo=hrl_pretrained", "budget=smoke",
-                     "progress=false", f"algo.nav_run={tmp_path / 'navigation'}",
+                     *SHORT, "progress=false", f"algo.nav_run={tmp_path / 'navigation'}",
                      f"algo.man_run={tmp_path / 'manipulation'}", f"hydra.run.dir={run}")
     assert result.returncode == 0, result.stderr[-2000:]
     assert '"status": "completed"' in (run / "summary.json").read_text()

@@ -180,7 +180,8 @@ def test_chaining_pretrained_policies_and_refusing_one_that_sees_other_inputs(tm
     assert train("kettle", "task=kitchen/kettle", *PSL, "algo=sac").returncode == 0
     assert train("pixels", "task=kitchen/kettle", "task.method=psl", "task.obs=wrist",
                  "task.image_size=32", "algo=drqv2").returncode == 0
-    assert train("e2e", "task=kitchen/kettle", "algo=sac").returncode == 0
+    assert train("e2e", "task=kitchen/kettle", "task.horizon=20", "budget.total_steps=20",
+                 "algo=sac").returncode == 0
     kettle = tmp_path / "kettle"
     chained = train("chain", "task=kitchen/ms3", *PSL, "algo=psl_chain",
                     f"algo.stages=[{kettle},{kettle},{kettle}]", "budget.eval_episodes=2")

@@ -28,7 +28,19 @@ def _can_act(task: str, algo: str) -> bool:
 
 MANIPULATION = ("robosuite", "metaworld", "kitchen", "obstructed")
 TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
-SMOKE_TASKS = ([t for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
+# Smoke runs check the pipeline, not learning: episodes cut short where a family's are long (a
+# KELO navigation evaluation is 4 episodes of up to 1200 steps, 48x a 300-step smoke run) and
+# the manipulation suites' (renderer-bound, ~20 ms a step) at 20 steps, over 40 training steps.
+SHORT_EPISODES = {"kelo": "task.max_episode_steps=100 task.eval_max_episode_steps=100",
+                  **{family: "task.horizon=20 budget.total_steps=40 budget.eval_every=20"
+                     for family in MANIPULATION}}
+
+
+def _short(task: str) -> str:
+    return f"{task} {SHORT_EPISODES.get(task.split('/')[0], '')}".strip()
+
+
+SMOKE_TASKS = ([_short(t) for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
                + ["dmc/cartpole_swingup task.obs=fixed"])
 # CleanRL's presets are options of sac.py and ppo.py: one task each, not every task again.
 PRESETS = {"sac_cleanrl": "ur10/reach_continuous", "ppo_cleanrl": "dmc/cartpole_swingup"}
@@ -36,12 +48,10 @@ PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
          if algo not in PRESETS and _can_act(task, algo)] + [(t, a) for a, t in PRESETS.items()]
 # The manipulation suites' E2E baselines on every task (PSL appendix §E): SAC from state, DrQ-v2
 # from the wrist and fixed cameras; every other algorithm on one task of each suite.
-# Episodes of 50 steps keep their evaluations at smoke length.
-PAIRS += [(f"{task} task.horizon=50", "sac") for task in TASK_CONFIGS
+PAIRS += [(_short(task), "sac") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
+PAIRS += [(f"{_short(task)} task.obs=wrist+fixed", "drqv2") for task in TASK_CONFIGS
           if task.startswith(MANIPULATION)]
-PAIRS += [(f"{task} task.horizon=50 task.obs=wrist+fixed", "drqv2") for task in TASK_CONFIGS
-          if task.startswith(MANIPULATION)]
-PAIRS += [(f"{task} task.horizon=50", algo)
+PAIRS += [(_short(task), algo)
           for task in ("robosuite/lift", "metaworld/assembly", "kitchen/ms3", "obstructed/push")
           for algo in options("algo")
           if algo not in ("sac", "drqv2", *PRESETS) and _can_act(task, algo)]
@@ -64,7 +74,8 @@ def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
     assert result.returncode == 0, result.stderr[-2000:]
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["status"] == "completed"
-    assert summary["env_steps"] == compose_cfg(f"task={task}", "budget=smoke").budget.total_steps
+    assert summary["env_steps"] == compose_cfg(f"task={task}", "budget=smoke",
+                                               *extra).budget.total_steps
     assert summary["final_metric"] in summary["final_metrics"]
     assert result.stdout.strip().splitlines()[-1].startswith(f"completed: {task} {algo} seed=0")
 
@@ -98,7 +109,7 @@ def _eval_without_wall(run: Path) -> pd.DataFrame:
 
 @pytest.mark.parametrize("algo", ["dqn", "qlearning", "random"])
 def test_same_seed_same_eval_csv(tmp_path, algo):
-    overrides = [f"algo={algo}", "budget=smoke", "budget.total_steps=2600", "budget.eval_every=650",
+    overrides = [f"algo={algo}", "budget=smoke", "budget.total_steps=1300", "budget.eval_every=325",
                  "algo.learning_starts_batches=2" if algo == "dqn" else "seed=3"]
     for name in ("a", "b"):
         assert train(tmp_path / name, *overrides).returncode == 0
@@ -111,15 +122,15 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
 
 
 RESUMABLE = {
-    "dqn": ["task=ur10/reach", "algo=dqn", "budget.total_steps=3000", "budget.eval_every=500",
+    "dqn": ["task=ur10/reach", "algo=dqn", "budget.total_steps=1200", "budget.eval_every=300",
             "algo.learning_starts_batches=1"],
-    "sac": ["task=ur10/reach_continuous", "algo=sac", "budget.total_steps=1500",
-            "budget.eval_every=250", "algo.learning_starts=256", "algo.batch_size=64"],
-    "ppo": ["task=ur10/reach_continuous", "algo=ppo", "budget.total_steps=3000",
-            "budget.eval_every=500", "algo.frames_per_batch=250", "algo.epochs=2"],
+    "sac": ["task=ur10/reach_continuous", "algo=sac", "budget.total_steps=800",
+            "budget.eval_every=200", "algo.learning_starts=256", "algo.batch_size=64"],
+    "ppo": ["task=ur10/reach_continuous", "algo=ppo", "budget.total_steps=1200",
+            "budget.eval_every=300", "algo.frames_per_batch=125", "algo.epochs=2"],
     # pixels, the on-disk frame replay sampling completed episodes (DMC's are 500 steps: the
     # kill comes after the first one ended, mid-way through the second)
-    "drqv2": ["task=dmc/cartpole_balance", "task.obs=fixed", "task.image_size=64",
+    "drqv2": ["task=dmc/cartpole_balance", "task.obs=fixed", "task.image_size=32",
               "algo=drqv2", "budget.total_steps=1200",
               "budget.eval_every=300", "budget.eval_episodes=1", "algo.num_seed_frames=200",
               "algo.num_expl_steps=50", "algo.batch_size=32", "algo.hidden_dim=64",
@@ -127,13 +138,14 @@ RESUMABLE = {
     # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
     # and the Sequencing state come back from the checkpoint
     "psl_sac": ["task=metaworld/assembly", "task.method=psl", "task.obs=local_state",
-                "algo=sac", "budget.total_steps=1500", "budget.eval_every=250",
-                "budget.eval_episodes=2", "algo.learning_starts=256", "algo.batch_size=64"],
+                "algo=sac", "budget.total_steps=600", "budget.eval_every=150",
+                "budget.eval_episodes=2", "algo.learning_starts=128", "algo.batch_size=64"],
     # three learners, an option running across the kill, and a high-level transition left open
     # at a batch end
-    "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120", "algo=hrl_joint",
-                  "budget.total_steps=1200", "budget.eval_every=300", "budget.eval_episodes=1",
-                  "algo.frames_per_batch=150", "algo.n_low=7", "algo.low.epochs=2",
+    "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120",
+                  "task.eval_max_episode_steps=120", "algo=hrl_joint",
+                  "budget.total_steps=600", "budget.eval_every=150", "budget.eval_episodes=1",
+                  "algo.frames_per_batch=75", "algo.n_low=7", "algo.low.epochs=2",
                   "algo.high.epochs=2"],
 }
 
