@@ -19,10 +19,12 @@ schedules: all the algorithm's business, not the runner's.
 from __future__ import annotations
 
 import importlib
+import math
 
 import torch
 from tensordict import TensorDictBase
 from torchrl.data import Categorical
+from torchrl.modules.distributions.utils import safetanh_noeps
 
 ALGOS = {"random": "algos.random_policy", "qlearning": "algos.qlearning", "dqn": "algos.dqn",
          "sac": "algos.sac", "sac_cleanrl": "algos.sac", "ppo": "algos.ppo",
@@ -99,3 +101,34 @@ def polyak(target_params: list, online_params: list, tau: float) -> None:
     SoftUpdate walks a TensorDict of them; torch's own EMA helpers use this same foreach op)."""
     with torch.no_grad():
         torch._foreach_lerp_(target_params, online_params, tau)
+
+
+class TanhGaussian:
+    """TorchRL's TanhNormal (safe tanh, then an affine map onto the action bounds when they are
+    not (-1, 1)) for drawing and scoring actions, written out on tensors: the same ops in the same
+    order, so the numbers are its numbers, without its distribution objects (~0.2 ms each, more
+    than a small actor network's forward pass)."""
+
+    def __init__(self, action_spec):
+        low, high = action_spec.space.low, action_spec.space.high
+        self.squash = None if bool((low == -1).all() and (high == 1).all()) else \
+            ((high + low) / 2, (high - low) / 2)
+
+    def sample(self, loc: torch.Tensor, scale: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """An action drawn by reparameterisation and its log-probability (`rsample_and_log_prob`;
+        even the order of the ops is its own: it fixes the order gradients are summed in)."""
+        pre_tanh = loc + torch.empty_like(loc).normal_() * scale
+        action = safetanh_noeps(pre_tanh)
+        log_prob = (-((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
+                    - math.log(math.sqrt(2 * math.pi))).sum(-1)
+        log_det = 2.0 * (math.log(2.0) - pre_tanh - torch.nn.functional.softplus(-2.0 * pre_tanh))
+        if self.squash is not None:
+            shift, stretch = self.squash
+            action = shift + stretch * action
+            log_det = log_det + stretch.abs().log().expand(log_det.shape)
+        return action, log_prob - log_det.sum(-1)
+
+    def mode(self, loc: torch.Tensor) -> torch.Tensor:
+        """The squashed mean (`deterministic_sample`)."""
+        action = safetanh_noeps(loc)
+        return action if self.squash is None else self.squash[0] + self.squash[1] * action

@@ -21,20 +21,19 @@ NormalizeReward and TransformReward do in CleanRL's env), with Adam's `adam_eps`
 from __future__ import annotations
 
 import torch
-from tensordict import TensorDict, TensorDictBase
+from tensordict import TensorDictBase
 from tensordict.nn import (
     AddStateIndependentNormalScale,
     InteractionType,
     NormalParamExtractor,
     TensorDictModule,
-    set_interaction_type,
 )
 from torchrl.data import Bounded, Categorical
 from torchrl.modules import MLP, IndependentNormal, ProbabilisticActor, TanhNormal, ValueOperator
 from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.value import GAE
 
-from algos import Algorithm
+from algos import Algorithm, TanhGaussian
 
 
 class _CategoricalFromLogits(torch.distributions.Categorical):
@@ -58,14 +57,15 @@ def _mlp(cfg, in_features: int, out_features: int, output_gain: float) -> MLP:
     return net
 
 
-def _policy(cfg, obs_dim, action_spec) -> ProbabilisticActor:
+def _policy(cfg, obs_dim, action_spec) -> tuple[ProbabilisticActor, torch.nn.Module]:
+    """The actor ClipPPOLoss scores, and its network (logits, or (loc, scale)) that acts."""
     if isinstance(action_spec, Categorical):
         net = _mlp(cfg, obs_dim, action_spec.space.n, output_gain=0.01)
         return ProbabilisticActor(TensorDictModule(net, in_keys=["observation"],
                                                    out_keys=["logits"]),
                                   in_keys=["logits"], spec=action_spec,
                                   distribution_class=_CategoricalFromLogits, return_log_prob=True,
-                                  default_interaction_type=InteractionType.RANDOM)
+                                  default_interaction_type=InteractionType.RANDOM), net
     act_dim = action_spec.shape[-1]
     if cfg.get("log_std", "state_dependent") == "state_independent":
         net = torch.nn.Sequential(_mlp(cfg, obs_dim, act_dim, output_gain=0.01),
@@ -82,7 +82,8 @@ def _policy(cfg, obs_dim, action_spec) -> ProbabilisticActor:
                                                out_keys=["loc", "scale"]),
                               in_keys=["loc", "scale"], spec=action_spec,
                               distribution_class=distribution, distribution_kwargs=kwargs,
-                              return_log_prob=True, default_interaction_type=InteractionType.RANDOM)
+                              return_log_prob=True,
+                              default_interaction_type=InteractionType.RANDOM), net
 
 
 class RunningNorm(torch.nn.Module):
@@ -124,7 +125,10 @@ VECTOR_ENVS = True  # GAE runs along the last (time) dim of a [num_envs, time] b
 class PPO(Algorithm):
     def __init__(self, cfg, observation_spec, action_spec):
         obs_dim = observation_spec["observation"].shape[-1]
-        self.actor = _policy(cfg, obs_dim, action_spec)
+        self.actor, self.policy_net = _policy(cfg, obs_dim, action_spec)
+        self.discrete = isinstance(action_spec, Categorical)
+        self.tanh = (TanhGaussian(action_spec)
+                     if not self.discrete and cfg["policy_output"] == "tanh" else None)
         critic = ValueOperator(_mlp(cfg, obs_dim, 1, output_gain=1.0), in_keys=["observation"])
         self.advantage = GAE(gamma=float(cfg["gamma"]), lmbda=float(cfg["gae_lambda"]),
                              value_network=critic, average_gae=False)
@@ -149,14 +153,30 @@ class PPO(Algorithm):
         self.updates = 0
 
     def act(self, td, explore: bool):
-        mode = InteractionType.RANDOM if explore else InteractionType.DETERMINISTIC
-        with torch.no_grad(), set_interaction_type(mode):
-            if self.obs_norm is None:
-                return self.actor(td)
-            # Only the observation goes in standardised; the env's tensordict keeps the raw one.
-            out = self.actor(TensorDict({"observation": self.obs_norm(td["observation"])},
-                                        td.batch_size))
-        return td.update(out.exclude("observation"))
+        """The actor's draw (or its deterministic action) and the draw's log-probability, as the
+        ProbabilisticActor gives them, to the bit: its TensorDict machinery cost ~1 ms a step,
+        more than the env. Only the observation goes in standardised; `td` keeps the raw one."""
+        obs = td["observation"] if self.obs_norm is None else self.obs_norm(td["observation"])
+        with torch.no_grad():
+            head = self.policy_net(obs)
+            if self.discrete:
+                td["logits"] = head
+                dist = _CategoricalFromLogits(head)
+                action = dist.sample() if explore else dist.deterministic_sample
+                log_prob = dist.log_prob(action) if explore else None
+            else:
+                td["loc"], td["scale"] = head
+                if self.tanh is not None:
+                    action, log_prob = (self.tanh.sample(*head) if explore
+                                        else (self.tanh.mode(head[0]), None))
+                else:
+                    dist = IndependentNormal(*head)
+                    action = dist.rsample() if explore else dist.deterministic_sample
+                    log_prob = dist.log_prob(action) if explore else None
+        td["action"] = action
+        if log_prob is not None:
+            td["action_log_prob"] = log_prob
+        return td
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         raw = batch["observation"]

@@ -24,9 +24,8 @@ from tensordict import TensorDictBase
 from tensordict.nn import NormalParamExtractor
 from torchrl.data import Bounded
 from torchrl.modules import MLP
-from torchrl.modules.distributions.utils import safetanh_noeps
 
-from algos import Algorithm, load_optimizers
+from algos import Algorithm, TanhGaussian, load_optimizers
 from algos.replay import TransitionReplay
 
 STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
@@ -88,44 +87,20 @@ class SAC(Algorithm):
         self.replay = TransitionReplay(int(cfg["buffer_size"]), int(cfg["batch_size"]),
                                        STORED_KEYS)
         self.action_spec = action_spec
-        low, high = action_spec.space.low, action_spec.space.high
-        # the affine map of tanh's (-1, 1) onto the action bounds, when they are not (-1, 1)
-        self.squash = None if bool((low == -1).all() and (high == 1).all()) else \
-            ((high + low) / 2, (high - low) / 2)
+        self.tanh = TanhGaussian(action_spec)
         self.learning_starts = int(cfg["learning_starts"])
         self.updates_per_step = float(cfg["updates_per_step"])
         self.transitions, self.updates, self._update_credit = 0, 0, 0.0
 
     # ------------------------------------------------------------------------------ the actor
-    def sample(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """An action drawn by reparameterisation and its log-probability: TorchRL's TanhNormal
-        (`rsample_and_log_prob`, safe tanh, affine onto the bounds) written out, the same ops in
-        the same order (its distribution objects cost more than the actor's network)."""
-        loc, scale = self.policy_net(obs)
-        pre_tanh = loc + torch.empty_like(loc).normal_() * scale
-        action = safetanh_noeps(pre_tanh)
-        log_prob = (-((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
-                    - math.log(math.sqrt(2 * math.pi))).sum(-1)
-        log_det = 2.0 * (math.log(2.0) - pre_tanh - torch.nn.functional.softplus(-2.0 * pre_tanh))
-        if self.squash is not None:
-            shift, stretch = self.squash
-            action = shift + stretch * action
-            log_det = log_det + stretch.abs().log().expand(log_det.shape)
-        return action, log_prob - log_det.sum(-1)
-
     def act(self, td, explore: bool):
         if explore and self.transitions < self.learning_starts:
             # uniform warm-up, as SB3 and CleanRL do
             td["action"] = self.action_spec.rand(td.batch_size)
             return td
         with torch.no_grad():
-            if explore:
-                td["action"] = self.sample(td["observation"])[0]
-            else:   # the squashed mean
-                action = safetanh_noeps(self.policy_net(td["observation"])[0])
-                if self.squash is not None:
-                    action = self.squash[0] + self.squash[1] * action
-                td["action"] = action
+            loc, scale = self.policy_net(td["observation"])
+            td["action"] = self.tanh.sample(loc, scale)[0] if explore else self.tanh.mode(loc)
         return td
 
     def twin_q(self, params: dict, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
@@ -176,7 +151,7 @@ class SAC(Algorithm):
         with torch.no_grad():
             alpha = self.log_alpha.exp()
             next_obs = sample["next", "observation"]
-            next_action, next_log_prob = self.sample(next_obs)
+            next_action, next_log_prob = self.tanh.sample(*self.policy_net(next_obs))
             next_q = self.twin_q(self.q_target, next_obs, next_action)
             next_value = (next_q - alpha * next_log_prob.unsqueeze(-1)).min(0)[0]
             alive = (~sample["next", "terminated"]).int()
@@ -184,7 +159,7 @@ class SAC(Algorithm):
         q = self.twin_q(self.q_params, obs, action).squeeze(-1)
         loss_qvalue = torch.nn.functional.mse_loss(q, target.expand_as(q),
                                                    reduction="none").sum(0).mean()
-        new_action, log_prob = self.sample(obs)
+        new_action, log_prob = self.tanh.sample(*self.policy_net(obs))
         frozen = {name: param.detach() for name, param in self.q_params.items()}
         min_q = self.twin_q(frozen, obs, new_action).min(0)[0].squeeze(-1)
         loss_actor = (alpha * log_prob - min_q).mean()

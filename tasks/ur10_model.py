@@ -180,13 +180,17 @@ class ArmModel:
                           for part in ("link", "offset") if _has_geom(self.model, f"{n}_{part}")}
         self.arm_geoms.add(self.model.geom("tool_magnet").id)
         self.obstacles = {self.model.geom("table").id, self.model.geom("pedestal").id}
+        # per-geom flags: the contact test reads every contact's geom pair at once (a Python
+        # loop over MjContact structs cost ~0.4 ms a step, four mj_forward calls)
+        self._is_arm, self._is_obstacle = (np.isin(np.arange(self.model.ngeom), sorted(ids))
+                                           for ids in (self.arm_geoms, self.obstacles))
 
     def pose(self, angles) -> tuple[np.ndarray, bool]:
         """Tool-tip position and whether the arm touches the table or pedestal at these angles."""
         self.data.qpos[:] = list(angles) + self.held
         mujoco.mj_forward(self.model, self.data)
-        touches = any({c.geom1, c.geom2} & self.arm_geoms and {c.geom1, c.geom2} & self.obstacles
-                      for c in self.data.contact[: self.data.ncon])
+        pairs = self.data.contact.geom   # (ncon, 2): a contact between the arm and an obstacle?
+        touches = bool((self._is_arm[pairs].any(1) & self._is_obstacle[pairs].any(1)).any())
         return self.data.site_xpos[self.ee_site].copy(), touches
 
 

@@ -4,6 +4,7 @@ from tensordict import TensorDict
 from torchrl.data import Bounded, Composite, Unbounded
 
 import algos
+from algos import TanhGaussian
 from algos.sac import BoundedLogStd
 from tests.conftest import compose_cfg
 
@@ -86,8 +87,7 @@ def test_the_loss_is_torchrls_sacloss_to_the_last_bit():
     for low in (-1.0, -2.0):
         sac = _sac("sac")
         sac.action_spec = Bounded(low, 1.0, shape=(2,))
-        sac.squash = None if low == -1.0 else (torch.full((2,), (1 + low) / 2),
-                                               torch.full((2,), (1 - low) / 2))
+        sac.tanh = TanhGaussian(sac.action_spec)
         with torch.no_grad():   # targets apart from the online twins, as after some updates
             for target in sac.q_target.values():
                 target.add_(0.01 * torch.randn_like(target))
