@@ -237,6 +237,12 @@ def p3_ppo_row(steps: int) -> Row | None:
                           target=PPO_TARGET)
 
 
+def _learner_rows() -> tuple[Row | None, Row | None, Row | None]:
+    """The P3 training rows at their full lengths: SAC, DQN and PPO beside SB3's."""
+    return (p3_sac_row(steps=1000, learning_starts=1000), p3_dqn_row(steps=2000),
+            p3_ppo_row(steps=2 * 2048))
+
+
 def p3_drqv2_row(updates: int, rounds: int) -> Row:
     """Updates/s at batch 256 on 84x84x9 frames of dmc/cartpole_swingup: ours through
     `Algorithm.update` (one runner batch: store its transitions, sample the frame replay, update)
@@ -309,6 +315,9 @@ def main(argv=None) -> int:
     parser.add_argument("--manipulation", action="store_true",
                         help="measure only the manipulation suites' P1 and P2 rows and replace "
                              "them in OUT/perf.csv")
+    parser.add_argument("--learners", action="store_true",
+                        help="measure only the P3 learner rows (SAC, DQN, PPO beside SB3) and "
+                             "replace them in OUT/perf.csv")
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
     p1_steps, p1_rounds = (200, 2) if args.quick else (2000, 5)
@@ -319,6 +328,8 @@ def main(argv=None) -> int:
         rows = (p1_rows(p1_steps, p1_rounds, families=tuple(MANIPULATION_TASKS))
                 + manipulation_p2_rows(frames, rounds))
         sac = dqn = ppo = None
+    elif args.learners:
+        rows, (sac, dqn, ppo) = [], _learner_rows()
     elif args.quick:
         rows = (p1_rows(p1_steps, p1_rounds, families=("ur10", "dmc", "gym", "kelo", "robosuite"))
                 + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1])
@@ -330,16 +341,17 @@ def main(argv=None) -> int:
         rows = (p1_rows(p1_steps, p1_rounds)
                 + p2_rows(frames=100, rounds=3, task_names=RENDER_TASKS)
                 + manipulation_p2_rows(frames=50, rounds=3) + [p3_drqv2_row(updates=5, rounds=3)])
-        sac = p3_sac_row(steps=1000, learning_starts=1000)
-        dqn = p3_dqn_row(steps=2000)
-        ppo = p3_ppo_row(steps=2 * 2048)
+        sac, dqn, ppo = _learner_rows()
     rows += [row for row in (sac, dqn, ppo) if row]
     frame = to_frame(rows)
-    if (args.p1_family or args.manipulation) and (args.out / "perf.csv").exists():
+    if (args.p1_family or args.manipulation or args.learners) and (args.out / "perf.csv").exists():
         kept = pd.read_csv(args.out / "perf.csv")
-        replaced = {args.p1_family} if args.p1_family else set(MANIPULATION_TASKS)
-        checks = ("P1",) if args.p1_family else ("P1", "P2")
-        kept = kept[~(kept.check.isin(checks) & kept.family.isin(replaced))]
+        if args.learners:
+            kept = kept[~((kept.check == "P3") & kept["item"].str.endswith(" training"))]
+        else:
+            replaced = {args.p1_family} if args.p1_family else set(MANIPULATION_TASKS)
+            checks = ("P1",) if args.p1_family else ("P1", "P2")
+            kept = kept[~(kept.check.isin(checks) & kept.family.isin(replaced))]
         frame = pd.concat([kept, frame], ignore_index=True)
     args.out.mkdir(parents=True, exist_ok=True)
     atomic_write(args.out / "perf.csv", frame.to_csv(index=False))
