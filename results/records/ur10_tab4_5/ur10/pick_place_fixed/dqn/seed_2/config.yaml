@@ -144,7 +144,7 @@ name: ur10_tab4_5
 seed: 2
 threads: 1
 num_envs: 1
-progress: false
+progress: true
 plan:
   source: cached
   prompt: stages
