@@ -118,17 +118,17 @@ class TanhGaussian:
         """An action drawn by reparameterisation and its log-probability (`rsample_and_log_prob`;
         even the order of the ops is its own: it fixes the order gradients are summed in)."""
         pre_tanh = loc + torch.empty_like(loc).normal_() * scale
-        action = safetanh_noeps(pre_tanh)
+        action = self._onto_bounds(safetanh_noeps(pre_tanh))
         log_prob = (-((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
                     - math.log(math.sqrt(2 * math.pi))).sum(-1)
         log_det = 2.0 * (math.log(2.0) - pre_tanh - torch.nn.functional.softplus(-2.0 * pre_tanh))
         if self.squash is not None:
-            shift, stretch = self.squash
-            action = shift + stretch * action
-            log_det = log_det + stretch.abs().log().expand(log_det.shape)
+            log_det = log_det + self.squash[1].abs().log().expand(log_det.shape)
         return action, log_prob - log_det.sum(-1)
 
     def mode(self, loc: torch.Tensor) -> torch.Tensor:
         """The squashed mean (`deterministic_sample`)."""
-        action = safetanh_noeps(loc)
+        return self._onto_bounds(safetanh_noeps(loc))
+
+    def _onto_bounds(self, action: torch.Tensor) -> torch.Tensor:
         return action if self.squash is None else self.squash[0] + self.squash[1] * action

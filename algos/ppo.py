@@ -161,18 +161,16 @@ class PPO(Algorithm):
             head = self.policy_net(obs)
             if self.discrete:
                 td["logits"] = head
-                dist = _CategoricalFromLogits(head)
-                action = dist.sample() if explore else dist.deterministic_sample
-                log_prob = dist.log_prob(action) if explore else None
             else:
                 td["loc"], td["scale"] = head
-                if self.tanh is not None:
-                    action, log_prob = (self.tanh.sample(*head) if explore
-                                        else (self.tanh.mode(head[0]), None))
-                else:
-                    dist = IndependentNormal(*head)
-                    action = dist.rsample() if explore else dist.deterministic_sample
-                    log_prob = dist.log_prob(action) if explore else None
+            if self.tanh is not None:
+                action, log_prob = (self.tanh.sample(*head) if explore
+                                    else (self.tanh.mode(head[0]), None))
+            else:
+                dist = _CategoricalFromLogits(head) if self.discrete else IndependentNormal(*head)
+                action = (dist.rsample() if dist.has_rsample else dist.sample()) if explore \
+                    else dist.deterministic_sample
+                log_prob = dist.log_prob(action) if explore else None
         td["action"] = action
         if log_prob is not None:
             td["action_log_prob"] = log_prob

@@ -25,7 +25,7 @@ from tensordict.nn import NormalParamExtractor
 from torchrl.data import Bounded
 from torchrl.modules import MLP
 
-from algos import Algorithm, TanhGaussian, load_optimizers
+from algos import Algorithm, TanhGaussian, load_optimizers, polyak
 from algos.replay import TransitionReplay
 
 STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"),
@@ -71,6 +71,8 @@ class SAC(Algorithm):
                          activation_class=torch.nn.ReLU)
         self.q_params = twin_parameters(self.q_net)
         self.q_target = {name: param.detach().clone() for name, param in self.q_params.items()}
+        self.q_layers = [name.removesuffix(".weight") for name in self.q_params
+                         if name.endswith(".weight")]
         self.log_alpha = torch.nn.Parameter(torch.tensor(math.log(float(cfg["alpha_init"]))))
         self.target_entropy = -float(act_dim)
         self.gamma = float(cfg["gamma"])
@@ -107,11 +109,10 @@ class SAC(Algorithm):
         """Both Q-networks' values, [TWIN, batch, 1]: `q_net`'s layers on stacked parameters in
         batched matmuls (what vmap over the network computes, bit for bit, at half its cost)."""
         x = torch.cat([obs, action], -1)
-        layers = [name[:-len(".weight")] for name in params if name.endswith(".weight")]
-        for i, layer in enumerate(layers):
+        for i, layer in enumerate(self.q_layers):
             x = torch.matmul(x, params[f"{layer}.weight"].transpose(-1, -2)) \
                 + params[f"{layer}.bias"].unsqueeze(-2)
-            if i < len(layers) - 1:
+            if i < len(self.q_layers) - 1:
                 x = torch.relu(x)
         return x
 
@@ -122,7 +123,7 @@ class SAC(Algorithm):
         if self.transitions < self.learning_starts:
             return {}
         self._update_credit += self.updates_per_step * batch.numel()
-        metrics = {}
+        losses = None
         while self._update_credit >= 1:
             self._update_credit -= 1
             sample = self.replay.sample()
@@ -135,12 +136,9 @@ class SAC(Algorithm):
                     for _ in range(self.policy_frequency):
                         losses = self._step(sample, ("loss_actor", "loss_alpha"),
                                             [self.optimizers["actor"], self.optimizers["alpha"]])
-            with torch.no_grad():
-                torch._foreach_lerp_(list(self.q_target.values()), list(self.q_params.values()),
-                                     self.polyak_weight)
+            polyak(list(self.q_target.values()), list(self.q_params.values()), self.polyak_weight)
             self.updates += 1
-            metrics = {k: float(v.detach()) for k, v in losses.items()}
-        return metrics
+        return {} if losses is None else {k: float(v.detach()) for k, v in losses.items()}
 
     def losses(self, sample) -> dict[str, torch.Tensor]:
         """SACLoss v2's terms on a sampled batch, in its order (the target's draw, then the
