@@ -10,8 +10,8 @@ stages before use ("hallucination filter").
 Also here:
 - SayCan's planner (§E.4): the same LLM picks from a library of object-centric skills instead.
 - Wrong plans on purpose (Fig. C.4): swap the stage order, the objects or the operators.
-- The LLM client: any OpenAI-compatible chat-completions endpoint, every answer cached on disk so
-  that reruns are offline and identical.
+The LLM client (any OpenAI-compatible chat-completions endpoint, every answer cached on disk so
+that reruns are offline and identical) is tasks/psl/llm.py.
 
 The plans themselves (§G's, cached) and each scene's objects live in conf/psl/plans/<family>.yaml,
 read through tasks.psl.plans.load.
@@ -20,17 +20,12 @@ from __future__ import annotations
 
 import ast
 import hashlib
-import json
 import logging
-import os
 import re
-import tempfile
-import urllib.error
-import urllib.request
 from dataclasses import dataclass
-from pathlib import Path
 
-from tasks import TaskConfigError
+from tasks.psl import PlanError, one_line
+from tasks.psl.llm import ChatClient
 
 log = logging.getLogger(__name__)
 
@@ -49,17 +44,9 @@ class Stage:
     operator: str
 
 
-class PlanError(TaskConfigError):
-    """A plan that cannot be made or used; a TaskConfigError so the CLI prints one line, exit 2."""
-
-
 def _norm(text: str) -> str:
     """Case- and whitespace-insensitive form used for every name comparison."""
     return " ".join(str(text).lower().split())
-
-
-def _one_line(text) -> str:
-    return " ".join(str(text).split())
 
 
 # ---------------------------------------------------------------------------------------------
@@ -126,7 +113,7 @@ def _pairs_literal(value) -> list[tuple[str, str]]:
     for i, item in enumerate(value, 1):
         if not (isinstance(item, (list, tuple)) and len(item) == 2
                 and all(isinstance(x, str) for x in item)):
-            raise PlanError(f"plan element {i} ({_one_line(repr(item))}) is not an "
+            raise PlanError(f"plan element {i} ({one_line(repr(item))}) is not an "
                             f"(object, operator) pair; expected {PAIR_FORMAT}")
         pairs.append((_norm(item[0]), _norm(item[1])))
     return pairs
@@ -141,7 +128,7 @@ def _pairs_regex(segment: str, closed: bool) -> list[tuple[str, str]]:
     rest = _PAIR.sub(" ", segment[1:end])
     if matches and re.search(r"\w", rest):
         bad = re.search(r"[^\s,()\[\]]+(?:[^,()\[\]]*[^\s,()\[\]])?", rest).group(0)
-        raise PlanError(f"plan element {_one_line(bad)!r} is not an (object, operator) pair; "
+        raise PlanError(f"plan element {one_line(bad)!r} is not an (object, operator) pair; "
                         f"expected {PAIR_FORMAT}")
     return [(o, op) for o, op in pairs if o and op]
 
@@ -184,7 +171,7 @@ def parse_plan(text: str) -> list[tuple[str, str]]:
     if unbalanced:
         raise PlanError(f"unbalanced brackets in the plan and no (object, operator) pair could be "
                         f"recovered; expected {PAIR_FORMAT}")
-    raise PlanError(f"no plan list found in the LLM answer ({_one_line(text)[:80]!r}); "
+    raise PlanError(f"no plan list found in the LLM answer ({one_line(text)[:80]!r}); "
                     f"expected {PAIR_FORMAT}")
 
 
@@ -316,7 +303,7 @@ def parse_skill_plan(text, skills, scene_objects=None) -> list[Stage]:
         log.warning("SayCan plan: dropped skills not in the library: %s", "; ".join(unknown))
     if not stages:
         raise PlanError(f"no skill of the plan is in the skill library (got: "
-                        f"{'; '.join(_one_line(u) for u in unknown) or 'nothing'}); valid skills: "
+                        f"{'; '.join(one_line(u) for u in unknown) or 'nothing'}); valid skills: "
                         f"{', '.join(skills)}")
     if scene_objects is not None:
         stages, dropped = filter_plan([(s.object, s.operator) for s in stages], scene_objects,
@@ -358,73 +345,6 @@ def corrupt(stages, kind: str, scene_objects, seed: int) -> list[Stage]:
                                       s.operator))
                 for i, s in enumerate(stages)]
     raise PlanError(f"unknown plan.corrupt {kind!r}; valid: null, {', '.join(CORRUPTIONS)}")
-
-
-# ---------------------------------------------------------------------------------------------
-# The LLM client.
-
-class ChatClient:
-    """POST {url}/chat/completions (OpenAI-compatible) at temperature 0, one answer per prompt
-    cached as cache_dir/<sha256(model + "\\n" + prompt)>.json; a cached answer needs no network
-    and no API key."""
-
-    def __init__(self, url: str, model: str, api_key_env: str = "OPENAI_API_KEY",
-                 timeout_s: float = 60, cache_dir: str | os.PathLike = "results/plans"):
-        self.url, self.model, self.api_key_env = str(url).rstrip("/"), str(model), str(api_key_env)
-        self.timeout_s, self.cache_dir = float(timeout_s), Path(cache_dir)
-
-    @classmethod
-    def from_cfg(cls, llm_cfg) -> ChatClient:
-        return cls(llm_cfg["url"], llm_cfg["model"], llm_cfg.get("api_key_env", "OPENAI_API_KEY"),
-                   llm_cfg.get("timeout_s", 60), llm_cfg.get("cache_dir", "results/plans"))
-
-    def cache_path(self, prompt_text: str) -> Path:
-        key = hashlib.sha256(f"{self.model}\n{prompt_text}".encode()).hexdigest()
-        return self.cache_dir / f"{key}.json"
-
-    def complete(self, prompt_text: str) -> str:
-        path = self.cache_path(prompt_text)
-        if path.exists():
-            try:
-                return json.loads(path.read_text())["response"]
-            except (OSError, ValueError, KeyError, TypeError) as e:
-                raise PlanError(f"plan cache {path} is unreadable ({_one_line(e)}); delete it to "
-                                f"ask plan.llm again") from None
-        response = self._post(prompt_text)
-        self._write(path, {"model": self.model, "prompt": prompt_text, "response": response,
-                           "url": self.url})
-        return response
-
-    def _post(self, prompt_text: str) -> str:
-        key = os.environ.get(self.api_key_env)
-        if not key:
-            raise PlanError(f"plan.source=llm needs an API key in the environment variable "
-                            f"{self.api_key_env} (plan.llm.api_key_env), which is not set; "
-                            f"or use plan.source=cached")
-        body = json.dumps({"model": self.model, "temperature": 0,
-                           "messages": [{"role": "user", "content": prompt_text}]}).encode()
-        request = urllib.request.Request(
-            f"{self.url}/chat/completions", data=body, method="POST",
-            headers={"Content-Type": "application/json", "Authorization": f"Bearer {key}"})
-        try:
-            with urllib.request.urlopen(request, timeout=self.timeout_s) as reply:
-                return json.loads(reply.read().decode())["choices"][0]["message"]["content"]
-        except urllib.error.HTTPError as e:
-            reason = f"HTTP {e.code} {e.reason}"
-        except urllib.error.URLError as e:
-            reason = str(e.reason)
-        except (OSError, ValueError, KeyError, IndexError, TypeError) as e:  # timeout, bad JSON
-            reason = f"{type(e).__name__}: {e}"
-        raise PlanError(f"plan.llm.url {self.url} unreachable: {_one_line(reason)}; "
-                        f"use plan.source=cached or check the endpoint")
-
-    @staticmethod
-    def _write(path: Path, record: dict) -> None:
-        # tmp file + os.replace: a crash mid-write never leaves a half answer to be read back.
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".tmp", delete=False) as f:
-            json.dump(record, f, indent=1)
-        os.replace(f.name, path)
 
 
 # ---------------------------------------------------------------------------------------------
