@@ -4,7 +4,11 @@
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
-STAMP := $(VENV)/.installed
+# the extras installed into .venv; CI adds the engines and trackers its tests run
+# (.ci/run: make test EXTRAS=dev,bench,ray,slurm,wandb,tensorboard)
+EXTRAS ?= dev,bench
+comma := ,
+STAMP := $(VENV)/.installed-$(subst $(comma),-,$(EXTRAS))
 DEMO_RUNS := results/runs/demo
 # ur10/reach: the held-out variant of the demo (a new target every episode)
 DEMO_TASK ?= ur10/reach_fixed
@@ -16,7 +20,7 @@ TEST_JOBS ?= auto
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev,bench]'
+	$(PY) -m pip install --quiet -e '.[$(EXTRAS)]'
 	touch $(STAMP)
 
 install: $(STAMP)

@@ -27,7 +27,7 @@ from torch import nn
 from torch.nn import functional as F
 from torchrl.data import Bounded
 
-from algos import Algorithm, load_optimizers
+from algos import AlgoConfigError, Algorithm, load_optimizers
 
 
 def stddev_schedule(spec: str | float, step: int) -> float:
@@ -43,6 +43,15 @@ def stddev_schedule(spec: str | float, step: int) -> float:
     init, final, duration = (float(g) for g in match.groups())
     mix = min(max(step / duration, 0.0), 1.0)
     return (1.0 - mix) * init + mix * final
+
+
+def check(cfg) -> None:
+    """The exploration schedule is read at the first update: a typo must not wait for it."""
+    try:
+        stddev_schedule(cfg["stddev_schedule"], 0)
+    except (ValueError, ZeroDivisionError):
+        raise AlgoConfigError(f"algo.stddev_schedule must be a number or linear(init,final,steps)"
+                              f", got {cfg['stddev_schedule']!r}") from None
 
 
 def random_shift(images: torch.Tensor, pad: int) -> torch.Tensor:

@@ -6,9 +6,12 @@ combination of a sweep is composed and checked first, so a bad sweep starts no r
 """
 from __future__ import annotations
 
+import argparse
+import errno
 import gc
 import itertools
 import math
+import os
 import re
 from pathlib import Path
 
@@ -27,6 +30,32 @@ POSITIVE_BUDGET_KEYS = ("total_steps", "eval_every", "eval_episodes", "train_log
 
 class ConfigError(ValueError):
     pass
+
+
+def check_writable(path: Path, what: str) -> None:
+    """`path` (a file or folder to be made) can be created: its nearest existing ancestor is a
+    folder this process can write in. Probed there, so that nothing is created before every
+    input is checked."""
+    ancestor = Path(path).absolute()
+    while not ancestor.exists() and ancestor != ancestor.parent:
+        ancestor = ancestor.parent
+    try:
+        if not ancestor.is_dir():
+            raise NotADirectoryError(errno.ENOTDIR, os.strerror(errno.ENOTDIR), str(ancestor))
+        probe = ancestor / f".write_probe_{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as error:
+        raise ConfigError(f"{what}={path} cannot be used: {error.strerror or error} "
+                          f"({error.filename or ancestor}); give a writable folder") from None
+
+
+class ToolParser(argparse.ArgumentParser):
+    """argparse for the suite's tools, with bad arguments reported as every bad input is: one
+    line and exit 2 (argparse's own prints its whole usage before the error)."""
+
+    def error(self, message: str):
+        self.exit(2, f"error: {message}; see --help\n")
 
 
 def options(group: str) -> list[str]:
@@ -52,6 +81,7 @@ _COUNT = ("int", (1, True), None, ">= 1")
 _NATURAL = ("int", (0, True), None, ">= 0")
 _NON_NEGATIVE = ("float", (0, True), None, ">= 0")
 _OPTIONAL_POSITIVE = ("float?", *_POSITIVE[1:])
+_BOOL = ("bool", None, None, "true or false")
 ALGO_RULES = {
     "lr": _POSITIVE, "q_lr": _OPTIONAL_POSITIVE, "alpha_lr": _OPTIONAL_POSITIVE,
     "adam_eps": _POSITIVE, "gamma": _UNIT, "tau": _UNIT, "critic_target_tau": _UNIT,
@@ -69,12 +99,29 @@ ALGO_RULES = {
     "learning_starts": _NATURAL, "learning_starts_batches": _NATURAL,
     "num_seed_frames": _NATURAL, "num_expl_steps": _NATURAL, "augment_pad": _NATURAL,
     "hidden": ("ints", (1, True), None, "a list of integers >= 1"),
+    "double_dqn": _BOOL, "obs_norm": _BOOL, "reward_norm": _BOOL,
 }
+# The same for the run's own settings, every task's clock, and PSL's modules (top-level `psl`,
+# `seq`); a key a config lacks is not checked.
+RUN_RULES = {"progress": _BOOL}
+TASK_RULES = {"action_repeat": _COUNT, "frame_stack": _COUNT, "horizon": _COUNT,
+              "max_episode_steps": _COUNT, "eval_max_episode_steps": _COUNT}
+PSL_RULES = {"stage_horizon": _COUNT, "lift": _POSITIVE, "cage_margin": _POSITIVE,
+             "cage_points": _COUNT, "place_radius": _POSITIVE, "place_height": _POSITIVE,
+             "push_distance": _POSITIVE, "slide_distance": _POSITIVE, "turn_angle": _POSITIVE}
+SEQ_RULES = {"max_checks": _COUNT, "camera_size": ("int", (16, True), None, ">= 16"),
+             "margin": _NON_NEGATIVE, "approach_height": _NON_NEGATIVE,
+             "place_height": _NON_NEGATIVE, "standoff": _NON_NEGATIVE, "waypoint_step": _POSITIVE,
+             "steps_per_waypoint": _COUNT, "waypoint_tolerance": _POSITIVE}
 
 
 def _check_value(where: str, value, rule) -> None:
     kind, lowest, highest, valid = rule
     if value is None and kind.endswith("?"):
+        return
+    if kind == "bool":
+        if not isinstance(value, bool):
+            raise ConfigError(f"{where} must be {valid}, got {value!r}")
         return
     if kind == "ints":
         if not OmegaConf.is_list(value) and not isinstance(value, list | tuple) or not value \
@@ -95,13 +142,15 @@ def _check_value(where: str, value, rule) -> None:
                           + (" (or null)" if kind.endswith("?") else "") + f", got {value!r}")
 
 
-def check_algo_settings(algo_cfg, prefix: str = "algo") -> None:
-    """Types and ranges of every known setting, here and in each level (`high`, `low`)."""
-    for key, value in algo_cfg.items():
-        if key in ALGO_RULES:
-            _check_value(f"{prefix}.{key}", value, ALGO_RULES[key])
-        elif OmegaConf.is_dict(value) and key in ("high", "low"):
-            check_algo_settings(value, f"{prefix}.{key}")
+def check_settings(node, rules: dict, prefix: str) -> None:
+    """Types and ranges of every known setting, here and in each level of a hierarchy (`high`,
+    `low`)."""
+    for key, rule in rules.items():
+        if key in node:
+            _check_value(f"{prefix}.{key}" if prefix else key, node[key], rule)
+    for level in ("high", "low"):
+        if OmegaConf.is_dict(node.get(level)):
+            check_settings(node[level], rules, f"{prefix}.{level}")
 
 
 _spec_cache: dict[str, tuple] = {}
@@ -135,7 +184,11 @@ def validate(cfg: DictConfig) -> None:
         num_envs = _as_int(cfg.num_envs, "num_envs", 1)
         for key in POSITIVE_BUDGET_KEYS:
             _as_int(cfg.budget[key], f"budget.{key}", 1)
-        check_algo_settings(cfg.algo)
+        check_settings(cfg, RUN_RULES, "")
+        check_settings(cfg.algo, ALGO_RULES, "algo")
+        check_settings(cfg.task, TASK_RULES, "task")
+        check_settings(cfg.get("psl", {}), PSL_RULES, "psl")
+        check_settings(cfg.get("seq", {}), SEQ_RULES, "seq")
         if cfg.task.get("obs", "state") != "state" and "image_size" in cfg.task:
             _as_int(cfg.task.image_size, "task.image_size", 16)   # DrQ-v2's shift needs room
         tasks.check(cfg.task)
@@ -209,7 +262,20 @@ def _compose_explained(overrides: list[str]) -> DictConfig:
     try:
         return compose("config", overrides=overrides, return_hydra_config=True)
     except (HydraException, OmegaConfBaseException) as error:
-        message = str(error).splitlines()[0]
+        full = str(error)
+        message = full.splitlines()[0]
+        missing = re.search(r"Could not find '(.+)/([^/']+)'", message)
+        options_of = re.search(r"Available options in '[^']+':\n((?:\t.*\n?)+)", full)
+        if missing and options_of:   # an unknown option of a group, e.g. hydra/launcher=nope
+            valid = [line.strip() for line in options_of.group(1).splitlines()]
+            message = (f"unknown {missing.group(1)} '{missing.group(2)}'; "
+                       f"valid: {', '.join(valid)}")
+        top = re.match(r"Could not override '(\w+)'", message)
+        if top:   # an unknown top-level key
+            known = compose("config", overrides=[o for o in overrides
+                                                 if not o.startswith(f"{top.group(1)}=")])
+            message = (f"unknown key {top.group(1)}; valid keys here: {', '.join(sorted(known))} "
+                       f"(add a new one with +{top.group(1)}=...)")
         unknown = re.match(r"Could not override '((\w+)\.[\w.]+)'", message)
         if unknown and unknown.group(2) in ("algo", "task", "budget"):
             key, group = unknown.groups()

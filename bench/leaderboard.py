@@ -6,12 +6,12 @@ the paper value it stands beside with the verdict of `bench.stats.verdict`.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import pandas as pd
 
+from bench.config import ConfigError, ToolParser, check_writable
 from bench.record import atomic_write
 from bench.reference import (
     PROJECT_ROOT,
@@ -86,7 +86,7 @@ def leaderboard(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("--records", nargs="+", type=Path,
                         default=[PROJECT_ROOT / "results" / "records"])
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "results" / "leaderboard.csv")
@@ -97,6 +97,11 @@ def main(argv=None) -> int:
     if missing:
         print(f"error: no records folder {', '.join(missing)}; pass --records DIR with run folders",
               file=sys.stderr)
+        return 2
+    try:
+        check_writable(args.out, "--out")
+    except ConfigError as error:
+        print(f"error: {error}", file=sys.stderr)
         return 2
     parts = [load_runs(p) for p in args.records]
     runs = pd.concat(parts, ignore_index=True)

@@ -15,7 +15,6 @@ update, P2's bare scenes) is bench/baselines.py, imported only when a check runs
 """
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import tempfile
@@ -26,6 +25,7 @@ from pathlib import Path
 import pandas as pd
 import torch
 
+from bench.config import ToolParser
 from bench.record import atomic_write
 from bench.reference import PROJECT_ROOT
 
@@ -306,7 +306,7 @@ def to_markdown(frame: pd.DataFrame, quick: bool) -> str:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="a short run (< 2 min), noisy figures")
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "results")
     parser.add_argument("--threads", type=int, default=os.cpu_count())

@@ -7,13 +7,13 @@ table, ours-vs-paper bars.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import pandas as pd
 from matplotlib.figure import Figure  # not pyplot: no backend or global figure state to set up
 
+from bench.config import ConfigError, ToolParser, check_writable
 from bench.record import TRAJECTORIES
 from bench.reference import (
     PROJECT_ROOT,
@@ -220,13 +220,18 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("--records", type=Path, default=PROJECT_ROOT / "results" / "records")
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "plots")
     args = parser.parse_args(argv)
     runs = load_runs(args.records) if args.records.is_dir() else pd.DataFrame()
     if runs.empty:
         print(f"error: no run records (summary.json) under {args.records}", file=sys.stderr)
+        return 2
+    try:
+        check_writable(args.out, "--out")
+    except ConfigError as error:
+        print(f"error: {error}", file=sys.stderr)
         return 2
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
                + trajectory_plots(runs, args.out))

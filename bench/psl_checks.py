@@ -16,7 +16,6 @@ reset) and results/tables/psl_sequencing.md. Rows of tasks not measured in this 
 """
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from pathlib import Path
@@ -25,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 import tasks
+from bench.config import ToolParser
 from bench.record import atomic_write
 
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
@@ -148,7 +148,7 @@ def to_markdown(frame: pd.DataFrame) -> str:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default="", help="comma-separated task names (default: all)")
     parser.add_argument("--resets", type=int, default=20)
     parser.add_argument("--episodes", type=int, default=10)
@@ -157,9 +157,9 @@ def main(argv=None) -> int:
     names = [t for t in args.tasks.split(",") if t] or all_tasks()
     unknown = sorted(set(names) - set(all_tasks()))
     if unknown or args.resets < 1 or args.episodes < 1:
-        print(f"bench.psl_checks: unknown task(s) {', '.join(unknown)}; "
+        print(f"error: unknown task(s) {', '.join(unknown)}; "
               f"valid: {', '.join(all_tasks())}" if unknown
-              else "bench.psl_checks: --resets and --episodes must be >= 1", file=sys.stderr)
+              else "error: --resets and --episodes must be >= 1", file=sys.stderr)
         return 2
     out = Path(args.out)
     summary_path, poses_path = out / "sequencing.csv", out / "poses.csv"

@@ -8,7 +8,6 @@ transition) and removed afterwards.
 """
 from __future__ import annotations
 
-import argparse
 import resource
 import shutil
 import sys
@@ -19,12 +18,13 @@ from pathlib import Path
 import numpy as np
 
 from algos.drqv2 import FrameReplay
+from bench.config import ToolParser
 
 EPISODE = 500   # frames per episode written (a Meta-World episode's length)
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("--transitions", type=int, default=750_000)
     parser.add_argument("--dir", type=Path, default=Path.cwd())
     args = parser.parse_args(argv)

@@ -10,7 +10,6 @@ Extra overrides go to the sweep, e.g. `hydra/launcher=local` to use both cores, 
 """
 from __future__ import annotations
 
-import argparse
 import shutil
 import subprocess
 import sys
@@ -19,6 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from bench import leaderboard, plots
+from bench.config import ConfigError, ToolParser, check_writable
 from bench.record import RECORD_FILES, atomic_write
 from bench.reference import (
     PROJECT_ROOT,
@@ -115,7 +115,7 @@ def to_markdown(table: pd.DataFrame, name: str, experiment: str | None = None) -
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("overrides", nargs="*", help="experiment=<name> and sweep overrides")
     parser.add_argument("--root", type=Path, default=PROJECT_ROOT / "results",
                         help="where runs/, records/, tables/ and leaderboard.csv go")
@@ -133,6 +133,12 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 2
     name = names[0]
+    try:
+        check_writable(args.root, "--root")
+        check_writable(args.plots, "--plots")
+    except ConfigError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
     runs_dir, records_dir = args.root / "runs" / name, args.root / "records" / name
     if not args.no_run:
         for sweep in experiment_sweeps(name) or [{}]:

@@ -98,6 +98,10 @@ def _skip(path: Path, reason: str) -> None:
         print(f"warning: skipped {path}: {reason}", file=sys.stderr)
 
 
+# The columns without which a table is not a record's (a foreign or clobbered file).
+TABLE_KEYS = {"eval.csv": ("frames", "env_steps"), "train.csv": ("env_steps", "updates")}
+
+
 def read_table(path: Path) -> pd.DataFrame | None:
     """A record's eval.csv / train.csv, or None when it is missing, empty or unreadable (one
     warning line for a damaged one): one bad file in a sweep must not cost the reader the rest."""
@@ -105,10 +109,15 @@ def read_table(path: Path) -> pd.DataFrame | None:
     if not path.exists():
         return None
     try:
-        return pd.read_csv(path)
+        table = pd.read_csv(path)
     except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as error:
         _skip(path, f"{type(error).__name__}: {str(error).splitlines()[0]}")
         return None
+    missing = [key for key in TABLE_KEYS.get(path.name, ()) if key not in table.columns]
+    if missing:
+        _skip(path, f"no {', '.join(missing)} column")
+        return None
+    return table
 
 
 def _summary(path: Path) -> dict | None:

@@ -13,7 +13,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
-from bench.config import CONF_DIR, ConfigError, validate_command_line
+from bench.config import CONF_DIR, ConfigError, check_writable, validate_command_line
 from bench.runner import train
 from tasks.render import RenderError
 
@@ -115,17 +115,8 @@ def check_output_folders(argv: list[str]) -> None:
     Hydra starts (it would raise from deep inside its launcher)."""
     for arg in argv:
         key, _, value = arg.partition("=")
-        if key not in ("hydra.run.dir", "hydra.sweep.dir") or not value:
-            continue
-        folder = Path(value)
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-            probe = folder / f".write_probe_{os.getpid()}"
-            probe.write_bytes(b"")
-            probe.unlink()
-        except OSError as error:
-            raise ConfigError(f"{key}={value} cannot be used: {error.strerror or error} "
-                              f"({error.filename or folder}); give a writable folder") from None
+        if key in ("hydra.run.dir", "hydra.sweep.dir") and value:
+            check_writable(Path(value), key)
 
 
 def cli() -> None:

@@ -8,9 +8,19 @@ from __future__ import annotations
 
 import importlib
 import os
+import sys
 
 # Headless rendering through Mesa, for every family: must be set before mujoco is first imported.
 os.environ.setdefault("MUJOCO_GL", "egl")
+# mujoco refuses any other value with a traceback from deep in its import (these are the values
+# its gl_context accepts on Linux); bad input is one line and exit 2, before anything imports it.
+_GL_BACKENDS = ("egl", "osmesa", "glx", "glfw", "", "disable", "disabled", "off", "false", "0",
+                "enable", "enabled", "on", "true", "1")
+if os.environ["MUJOCO_GL"].lower().strip() not in _GL_BACKENDS:
+    print(f"error: MUJOCO_GL={os.environ['MUJOCO_GL']} is not a rendering backend; valid: egl "
+          "(headless, the default when unset), osmesa (software), glx or glfw (a display)",
+          file=sys.stderr)
+    raise SystemExit(2)
 
 FAMILIES = {"ur10": "tasks.ur10", "dmc": "tasks.dmc", "gym": "tasks.gym", "kelo": "tasks.kelo_fr3",
             "robosuite": "tasks.robosuite", "metaworld": "tasks.metaworld",

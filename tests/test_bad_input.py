@@ -4,7 +4,8 @@ from pathlib import Path
 import pytest
 
 from bench.config import options
-from tests.conftest import run_cli
+from bench.reliability import BAD_INPUTS, check_input
+from tests.conftest import _run_interpreter, run_cli
 
 CASES = {
     "task=nope": f"unknown task 'nope'; valid: {', '.join(options('task'))}",
@@ -210,3 +211,28 @@ def test_a_renderer_that_cannot_open_before_a_run_is_one_line(monkeypatch, tmp_p
     assert result.returncode == 1, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and "MUJOCO_GL" in result.stderr
     assert not (tmp_path / "run").exists()
+
+
+# bench.reliability's list of bad inputs (measured through fresh interpreters by
+# `python -m bench.reliability inputs`), here through forks of the test process
+def _forked(module, args, cwd, env):
+    if env:   # an environment variable read when the suite is first imported: a new interpreter
+        return _run_interpreter(module, args, 600, cwd)
+    return run_cli(module, *args)
+
+
+@pytest.fixture(scope="module")
+def good_records(tmp_path_factory):
+    from bench.reliability import good_records
+    folder = tmp_path_factory.mktemp("good_records")
+    good_records(folder, run=lambda module, args, cwd: run_cli(module, *args))
+    return folder
+
+
+@pytest.mark.parametrize("case", BAD_INPUTS, ids=lambda c: " ".join((*c.args, c.expect))[:90])
+def test_every_bad_input_of_the_reliability_list_is_handled_cleanly(tmp_path, good_records,
+                                                                     case, monkeypatch):
+    for key, value in case.env:
+        monkeypatch.setenv(key, value)
+    row = check_input(case, tmp_path / "case", good_records, run=_forked)
+    assert row["clean"], row

@@ -12,6 +12,7 @@ import pytest
 
 from bench.config import ConfigError, options, validate
 from bench.record import EVAL_COLUMNS
+from bench.reliability import KILL_RUNS
 from tests.conftest import ROOT, compose_cfg, run_cli
 
 
@@ -122,19 +123,7 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
 
 
 RESUMABLE = {
-    "dqn": ["task=ur10/reach", "algo=dqn", "budget.total_steps=1200", "budget.eval_every=300",
-            "algo.learning_starts_batches=1"],
-    "sac": ["task=ur10/reach_continuous", "algo=sac", "budget.total_steps=800",
-            "budget.eval_every=200", "algo.learning_starts=256", "algo.batch_size=64"],
-    "ppo": ["task=ur10/reach_continuous", "algo=ppo", "budget.total_steps=1200",
-            "budget.eval_every=300", "algo.frames_per_batch=125", "algo.epochs=2"],
-    # pixels, the on-disk frame replay sampling completed episodes (DMC's are 500 steps: the
-    # kill comes after the first one ended, mid-way through the second)
-    "drqv2": ["task=dmc/cartpole_balance", "task.obs=fixed", "task.image_size=32",
-              "algo=drqv2", "budget.total_steps=1200",
-              "budget.eval_every=300", "budget.eval_episodes=1", "algo.num_seed_frames=200",
-              "algo.num_expl_steps=50", "algo.batch_size=32", "algo.hidden_dim=64",
-              "algo.buffer_size=5000"],
+    **KILL_RUNS,   # what bench.reliability kills at random times
     # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
     # and the Sequencing state come back from the checkpoint
     "psl_sac": ["task=metaworld/assembly", "task.method=psl", "task.obs=local_state",
@@ -180,6 +169,49 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     train_resumed = pd.read_csv(killed / "train.csv").drop(columns=["fps"])
     pd.testing.assert_frame_equal(train_resumed, train_whole)
     assert json.loads((killed / "summary.json").read_text())["updates"] > 0
+
+
+def test_a_checkpoint_write_that_fails_midway_leaves_the_previous_one_to_resume(tmp_path,
+                                                                               monkeypatch):
+    """Disk full while the fourth checkpoint (600 steps) is being written: the write stops
+    half-way, the run is recorded as failed, no temporary file is left, and the same command
+    resumes from the third (400 steps, learning under way) to the uninterrupted run's eval.csv
+    and train.csv."""
+    import errno
+    overrides = [*RESUMABLE["sac"], "budget=smoke"]
+    assert train(tmp_path / "whole", *overrides).returncode == 0
+    real_fdopen, writes = os.fdopen, []
+
+    def disk_full_on_the_fourth_checkpoint(fd, *args, **kwargs):
+        handle = real_fdopen(fd, *args, **kwargs)
+        if os.readlink(f"/proc/self/fd/{fd}").split("/")[-1].startswith(".state.pt."):
+            writes.append(fd)
+            if len(writes) == 4:
+                real_write = handle.write
+
+                def write_half_then_fail(data):
+                    real_write(data[: len(data) // 2])
+                    raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+                handle.write = write_half_then_fail
+        return handle
+
+    run = tmp_path / "run"
+    with monkeypatch.context() as patch:   # the fork that runs the CLI inherits it
+        patch.setattr(os, "fdopen", disk_full_on_the_fourth_checkpoint)
+        failed = train(run, *overrides)
+    assert failed.returncode == 1
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["status"] == "failed" and "No space left on device" in summary["error"]
+    assert sorted(p.name for p in (run / "checkpoint").iterdir()) == ["state.pt"]
+    import torch
+    state = torch.load(run / "checkpoint" / "state.pt", weights_only=False)
+    assert state["counters"]["env_steps"] == 400 and state["counters"]["updates"] > 0
+
+    assert train(run, *overrides).returncode == 0
+    pd.testing.assert_frame_equal(_eval_without_wall(run), _eval_without_wall(tmp_path / "whole"))
+    pd.testing.assert_frame_equal(pd.read_csv(run / "train.csv").drop(columns=["fps"]),
+                                  pd.read_csv(tmp_path / "whole" / "train.csv").drop(
+                                      columns=["fps"]))
 
 
 def test_interrupted_run_is_recorded_and_resumes(tmp_path):

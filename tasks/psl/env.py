@@ -271,9 +271,9 @@ def make_plan(cfg: dict) -> list:
 
 def check(cfg: dict) -> None:
     """What `task.method=psl` needs, checked before anything is written."""
-    if int(cfg["psl"]["stage_horizon"]) < 1:
-        raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, "
-                              f"got {cfg['psl']['stage_horizon']}")
+    horizon = cfg["psl"]["stage_horizon"]
+    if isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 1:
+        raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, got {horizon!r}")
     if int(cfg.get("action_repeat", 1)) != 1:
         raise TaskConfigError(f"task.method=psl acts one control step per learner action (§D.3.2), "
                               f"got task.action_repeat={cfg['action_repeat']}; valid: 1")
