@@ -239,9 +239,22 @@ KILL_RUNS = {
 CLOCK_COLUMNS = {"eval.csv": ["wall_s"], "train.csv": ["fps"]}
 
 
-def _command(algo: str, run: Path) -> list[str]:
-    return [sys.executable, "-m", "bench.train", *KILL_RUNS[algo], "budget=smoke",
+def _command(algo: str, run: Path, longer: int) -> list[str]:
+    """The kill run's command, `longer` times its length (and its evaluation interval), so
+    that learning outlasts the interpreter's start by a margin a random kill can land in."""
+    overrides = [f"{o.split('=')[0]}={int(o.split('=')[1]) * longer}"
+                 if o.startswith(("budget.total_steps=", "budget.eval_every=")) else o
+                 for o in KILL_RUNS[algo]]
+    return [sys.executable, "-m", "bench.train", *overrides, "budget=smoke",
             "progress=false", f"hydra.run.dir={run}"]
+
+
+def _wait(process, until) -> float:
+    """Seconds until `until()` holds (or the process ends)."""
+    start = time.monotonic()
+    while process.poll() is None and not until():
+        time.sleep(0.02)
+    return time.monotonic() - start
 
 
 def _learning_started(run: Path) -> bool:
@@ -259,40 +272,40 @@ def _without_clocks(run: Path) -> dict[str, str]:
             for name, drop in CLOCK_COLUMNS.items()}
 
 
-def run_kills(work: Path, trials: int, seed: int) -> list[dict]:
+def run_kills(work: Path, trials: int, seed: int, longer: int) -> list[dict]:
     import torch
     draw = random.Random(seed)
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     rows = []
     for algo in KILL_RUNS:
         whole = work / algo / "whole"
-        started = time.monotonic()
-        subprocess.run(_command(algo, whole), cwd=ROOT, env=env, check=True,
-                       capture_output=True)
-        length = time.monotonic() - started
+        process = subprocess.Popen(_command(algo, whole, longer), cwd=ROOT, env=env,
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        _wait(process, lambda run=whole: _learning_started(run))
+        # learning, from its first update to the run's end (its summary written)
+        window = _wait(process, lambda run=whole: (run / "summary.json").exists())
+        if process.wait() != 0:
+            raise RuntimeError(f"the uninterrupted {algo} run failed")
         reference = _without_clocks(whole)
+        total = json.loads((whole / "summary.json").read_text())["env_steps"]
         for trial in range(trials):
             run = work / algo / f"killed_{trial}"
-            process = subprocess.Popen(_command(algo, run), cwd=ROOT, env=env,
+            process = subprocess.Popen(_command(algo, run, longer), cwd=ROOT, env=env,
                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            start = time.monotonic()
-            while process.poll() is None and not _learning_started(run):
-                time.sleep(0.02)
-            learning_at = time.monotonic() - start
-            # anywhere in what is left of the run, as the uninterrupted one took
-            delay = draw.uniform(0.0, max(0.1, 0.9 * (length - learning_at)))
+            _wait(process, lambda run=run: _learning_started(run))
+            delay = draw.uniform(0.0, 0.9 * window)   # anywhere in learning
             time.sleep(delay)
             killed = process.poll() is None
             if killed:
                 process.send_signal(signal.SIGKILL)
             process.wait()
             state = torch.load(run / "checkpoint" / "state.pt", weights_only=False)
-            resumed = subprocess.run(_command(algo, run), cwd=ROOT, env=env,
+            resumed = subprocess.run(_command(algo, run, longer), cwd=ROOT, env=env,
                                      capture_output=True, text=True, check=False)
             same = _without_clocks(run) if resumed.returncode == 0 else {}
             rows.append({"algo": algo, "trial": trial, "killed": killed,
-                         "kill_at_s": round(learning_at + delay, 2),
-                         "learning_started_at_s": round(learning_at, 2),
+                         "seconds_into_learning": round(delay, 2),
+                         "learning_window_s": round(window, 2), "total_env_steps": total,
                          "resumed_from_env_steps": state["counters"]["env_steps"],
                          "resumed_from_updates": state["counters"]["updates"],
                          "resume_exit": resumed.returncode,
@@ -324,10 +337,14 @@ def write_report(out: Path, check: str, rows: list[dict], command: str) -> None:
         clean = sum(r["clean"] for r in rows)
         head = f"{clean} of {len(rows)} bad inputs handled cleanly."
     else:
-        good = [r for r in rows if r["killed"] and r["eval_csv_equal"] and r["train_csv_equal"]]
-        kills = sum(r["killed"] for r in rows)
-        head = (f"{kills} SIGKILLs after learning started; {len(good)} resumed to an eval.csv "
-                f"and train.csv identical to the uninterrupted run's (clock columns aside).")
+        mid = [r for r in rows if r["killed"]
+               and r["resumed_from_env_steps"] < r["total_env_steps"]]
+        good = [r for r in mid if r["eval_csv_equal"] and r["train_csv_equal"]]
+        identical = sum(r["eval_csv_equal"] and r["train_csv_equal"] for r in rows)
+        head = (f"{sum(r['killed'] for r in rows)} SIGKILLs during learning, {len(mid)} of them "
+                f"before the run's last checkpoint; {len(good)} of those resumed to an eval.csv "
+                f"and train.csv identical to the uninterrupted run's (clock columns aside). "
+                f"All {len(rows)}: {identical} identical.")
     sections[check] = f"## {check}\n\n`{command}`\n\n{head}\n\n{_markdown(rows)}\n"
     atomic_write(report, "# Reliability checks (`python -m bench.reliability`)\n\n"
                  + "\n".join(sections[k] for k in sorted(sections)))
@@ -339,12 +356,14 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "results")
     parser.add_argument("--trials", type=int, default=3, help="kills per algorithm")
     parser.add_argument("--seed", type=int, default=0, help="draws the kill times")
+    parser.add_argument("--longer", type=int, default=4,
+                        help="kill runs this many times the kill/resume tests' length")
     args = parser.parse_args(argv)
-    if args.trials < 1:
-        parser.error(f"--trials must be >= 1, got {args.trials}")
+    if args.trials < 1 or args.longer < 1:
+        parser.error(f"--trials and --longer must be >= 1, got {args.trials}, {args.longer}")
     with tempfile.TemporaryDirectory(prefix="reliability_") as work:
         rows = run_inputs(Path(work)) if args.check == "inputs" else \
-            run_kills(Path(work), args.trials, args.seed)
+            run_kills(Path(work), args.trials, args.seed, args.longer)
     shown = " ".join(argv if argv is not None else sys.argv[1:])
     write_report(args.out, args.check, rows, f"python -m bench.reliability {shown}")
     return 0
