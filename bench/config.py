@@ -46,8 +46,8 @@ def check_writable(path: Path, what: str) -> None:
         probe.write_bytes(b"")
         probe.unlink()
     except OSError as error:
-        raise ConfigError(f"{what}={path} cannot be used: {error.strerror or error} "
-                          f"({error.filename or ancestor}); give a writable folder") from None
+        raise ConfigError(f"{what}={path} cannot be used: {error.strerror or error} (writing "
+                          f"in {ancestor}); give a writable folder") from None
 
 
 class ToolParser(argparse.ArgumentParser):
