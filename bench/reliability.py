@@ -49,7 +49,9 @@ def _train(*args: str, kind: str = "config value") -> BadInput:
     return BadInput(kind, "bench.train", ("hydra.run.dir={scratch}/run", "budget=smoke", *args))
 
 
+SAC, PPO = (("algo=sac", "task=ur10/reach_continuous"), ("algo=ppo", "task=ur10/reach_continuous"))
 DMC_PIXELS = ("task=dmc/cartpole_balance", "task.obs=fixed", "algo=drqv2")
+PSL_LIFT = ("task=robosuite/lift", "task.method=psl")
 BAD_INPUTS = [
     # config values: types and ranges, for the runner, each algorithm, task and budget
     _train("budget.eval_every=0"),
@@ -62,14 +64,14 @@ BAD_INPUTS = [
     _train("seed=-1"),
     _train("seed=1.5"),
     _train("progress=maybe"),
-    _train("algo=sac", "task=ur10/reach_continuous", "algo.tau=0"),
-    _train("algo=sac", "task=ur10/reach_continuous", "algo.tau=1.5"),
-    _train("algo=sac", "task=ur10/reach_continuous", "algo.batch_size=1.5"),
-    _train("algo=sac", "task=ur10/reach_continuous", "algo.alpha_init=-1"),
-    _train("algo=ppo", "task=ur10/reach_continuous", "algo.epochs=0"),
-    _train("algo=ppo", "task=ur10/reach_continuous", "algo.clip_epsilon=-0.2"),
-    _train("algo=ppo", "task=ur10/reach_continuous", "algo.frames_per_batch=0"),
-    _train("algo=ppo", "task=ur10/reach_continuous", "algo.gae_lambda=2"),
+    _train(*SAC, "algo.tau=0"),
+    _train(*SAC, "algo.tau=1.5"),
+    _train(*SAC, "algo.batch_size=1.5"),
+    _train(*SAC, "algo.alpha_init=-1"),
+    _train(*PPO, "algo.epochs=0"),
+    _train(*PPO, "algo.clip_epsilon=-0.2"),
+    _train(*PPO, "algo.frames_per_batch=0"),
+    _train(*PPO, "algo.gae_lambda=2"),
     _train("algo=hrl_joint", "task=kelo/whole_body", "algo.low.obs_norm=3"),
     _train("algo=dqn", "algo.target_update=0"),
     _train("algo=dqn", "algo.hidden=[64,0]"),
@@ -83,9 +85,9 @@ BAD_INPUTS = [
     _train("algo=sac", "task=dmc/cartpole_balance", "task.action_repeat=0"),
     _train("algo=sac", "task=kelo/navigation", "task.max_episode_steps=-1"),
     _train("algo=sac", "task=robosuite/lift", "task.horizon=0"),
-    _train("task=robosuite/lift", "task.method=psl", "psl.stage_horizon=abc"),
-    _train("task=robosuite/lift", "task.method=psl", "plan.corrupt=upside_down"),
-    _train("task=robosuite/lift", "task.method=psl", "seq.camera_size=3"),
+    _train(*PSL_LIFT, "psl.stage_horizon=abc"),
+    _train(*PSL_LIFT, "plan.corrupt=upside_down"),
+    _train(*PSL_LIFT, "seq.camera_size=3"),
     # override syntax and config groups
     _train("algo.lr=(", kind="override"),
     _train("task=", kind="override"),
