@@ -10,10 +10,12 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure  # not pyplot: no backend or global figure state to set up
 
 from bench.config import ConfigError, ToolParser, check_writable
+from bench.gallery import write_gallery
 from bench.record import TRAJECTORIES
 from bench.reference import (
     PROJECT_ROOT,
@@ -121,6 +123,46 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
         fig.tight_layout()
         written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_curves.png"))
     return written
+
+
+def workspace_map(out_dir: Path) -> list[Path]:
+    """UR10 Fig. 4-6: where the thesis's joint grid puts the tool tip, seen from above the table;
+    the tips at a ball's height (within the catch radius) over the target region are where the
+    UR10 tasks' targets can be. From the task config and the arm model alone, no records."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from bench.config import CONF_DIR
+    from tasks import plain
+    from tasks.ur10_model import TargetSampler, grid_world
+    if GlobalHydra.instance().is_initialized():
+        cfg = plain(compose("config", overrides=["task=ur10/reach"]).task)
+    else:
+        with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
+            cfg = plain(compose("config", overrides=["task=ur10/reach"]).task)
+    world = grid_world(cfg)
+    table, region = cfg["geometry"]["table"], np.array(cfg["target_region"])
+    catching = TargetSampler(world, cfg).catching_ee
+    catching = catching[((catching[:, :2] >= region[:, 0]) & (catching[:, :2] <= region[:, 1]))
+                        .all(axis=1)]
+    free = world.ee[~world.collides]
+    fig = Figure(figsize=(6, 7))
+    ax = fig.subplots()
+    for (x0, x1), (y0, y1), style in ((table["x"], table["y"], {"color": "0.5", "lw": 1.5}),
+                                      (*region, {"color": "tab:blue", "lw": 1, "ls": "--"})):
+        ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], **style)
+    ax.scatter(free[:, 0], free[:, 1], s=2, c="0.75",
+               label=f"collision-free grid poses ({len(free)} of {world.n_states})")
+    ax.scatter(catching[:, 0], catching[:, 1], s=6, c="tab:red",
+               label=f"catching a ball placed in the target region ({len(catching)})")
+    ax.plot([], [], color="tab:blue", ls="--", label="where targets are placed")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(fontsize=8, loc="upper right")
+    ax.set_title("UR10 workspace map (tool tip, top view)")
+    fig.tight_layout()
+    return [_save(fig, out_dir / "ur10" / "workspace_map.png")]
 
 
 def _official_drqv2(ax, dmc_task: str, up_to: int) -> None:
@@ -234,10 +276,11 @@ def main(argv=None) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
-               + trajectory_plots(runs, args.out))
+               + trajectory_plots(runs, args.out) + workspace_map(args.out))
     for path in written:
         print(f"wrote {path}")
-    print(f"plots: {len(written)} figures; {records_line(runs)}")
+    print(f"plots: {len(written)} figures, indexed in {write_gallery(args.out)}; "
+          f"{records_line(runs)}")
     return 0
 
 

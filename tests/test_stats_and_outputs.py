@@ -1,6 +1,7 @@
 """Statistics against hand-computed values; leaderboard, tables and plots from a fixture of
 records."""
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -151,6 +152,21 @@ def test_plots_from_records(records, tmp_path):
     bars = out / "ur10_tab4_5" / "paper_vs_ours.png"
     for path in (curves, bars):
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and path.stat().st_size > 10_000
+    # the gallery: every figure of the three works in the papers' order, ours embedded where
+    # these records made it, and a reason or the missing image's name where they did not
+    from bench.gallery import FIGURES
+    gallery = (out / "README.md").read_text()
+    headings = [line[4:].split(":")[0] for line in gallery.splitlines() if line.startswith("### ")]
+    assert headings == [figure.number for figure in FIGURES]
+    embedded = re.findall(r"!\[[^]]*\]\(([^)]+)\)", gallery)
+    assert {"ur10_tab4_5/ur10_reach_curves.png", "ur10_tab4_5/paper_vs_ours.png",
+            "ur10/workspace_map.png"} <= set(embedded)   # the last from the config: no records
+    assert all((out / image).exists() for image in embedded)
+    for figure in FIGURES:
+        entry = gallery.split(f"### {figure.number}:")[1].split("\n### ")[0]
+        assert figure.missing in entry if figure.missing else all(
+            f"]({image})" in entry or image in entry.split("Not made yet")[-1]
+            for image in figure.images)
 
 
 def test_leaderboard_without_records_is_a_clean_error(tmp_path, capsys):
