@@ -84,7 +84,7 @@ FIGURES = (
     Figure(WBM, "Fig. 7a", "Navigation, passive wheel control",
            "training return of PPO-linear, PPO-tanh and SAC-tanh (5 runs, 95% CI)",
            ("wbm_tab4_5/kelo_navigation_curves.png",),
-           "Final-policy evaluations against env steps (IQM over 5 seeds, 95% CI), at 1% of the "
+           "Final-policy evaluations against env steps (IQM over 5 seeds, 95% CI), at <= 1% of the "
            "thesis's steps; the training return the thesis plots is each run's train.csv "
            "`episode_return`.",
            "python -m bench.reproduce experiment=wbm_tab4_5"),
