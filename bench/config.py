@@ -37,6 +37,8 @@ def check_writable(path: Path, what: str) -> None:
     folder this process can write in. Probed there, so that nothing is created before every
     input is checked."""
     ancestor = Path(path).absolute()
+    if ancestor.is_file():   # a file written over: its folder must take the new one
+        ancestor = ancestor.parent
     while not ancestor.exists() and ancestor != ancestor.parent:
         ancestor = ancestor.parent
     try:

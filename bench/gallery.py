@@ -133,7 +133,7 @@ FIGURES = (
            "all 11)",
            ("psl_single_stage/robosuite_lift_curves.png",),
            "PSL (SAC, local state) and E2E (SAC, state) at budget=cpu, 3 seeds; one figure per "
-           "task under plots/psl_single_stage/.",
+           "task that has run, under plots/psl_single_stage/.",
            "python -m bench.reproduce experiment=psl_single_stage hydra/launcher=local"),
     Figure(PSL, "Fig. C.3", "Meta-World two-stage learning curves",
            "success against trials on MW-BinPick, MW-Assembly, MW-Hammer",

@@ -113,6 +113,8 @@ def records(tmp_path):
 def test_leaderboard_from_records(records, tmp_path):
     out = tmp_path / "leaderboard.csv"
     assert leaderboard.main(["--records", str(records), "--out", str(out)]) == 0
+    # and again over its own output (the committed leaderboard is rewritten in place)
+    assert leaderboard.main(["--records", str(records), "--out", str(out)]) == 0
     board = pd.read_csv(out)
     for column in ("task", "algo", "metric", "n_seeds", "iqm", "mean", "ci_low", "ci_high",
                    "env_steps", "wall_s", "paper_value", "paper_source", "verdict", "n_failed"):

@@ -25,7 +25,8 @@ sweeps:
 
 table:
   - {task: robosuite/nut_assembly_round, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: RS-NutRound, metric: success_rate}}
   - {task: robosuite/nut_assembly_round, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/nut_assembly_round, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -33,7 +34,8 @@ table:
   - {task: robosuite/nut_assembly_round, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: robosuite/nut_assembly_square, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: RS-NutSquare, metric: success_rate}}
   - {task: robosuite/nut_assembly_square, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/nut_assembly_square, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -41,7 +43,8 @@ table:
   - {task: robosuite/nut_assembly_square, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: robosuite/nut_assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: RS-NutAssembly, metric: success_rate}}
   - {task: robosuite/nut_assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/nut_assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -49,7 +52,8 @@ table:
   - {task: robosuite/nut_assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: robosuite/pick_place_can_bread, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: RS-CanBread, metric: success_rate}}
   - {task: robosuite/pick_place_can_bread, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/pick_place_can_bread, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -57,7 +61,8 @@ table:
   - {task: robosuite/pick_place_can_bread, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: robosuite/pick_place_cereal_milk, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: RS-CerealMilk, metric: success_rate}}
   - {task: robosuite/pick_place_cereal_milk, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/pick_place_cereal_milk, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -65,7 +70,8 @@ table:
   - {task: robosuite/pick_place_cereal_milk, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/ms3, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: K-MS-3, metric: success_rate}}
   - {task: kitchen/ms3, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/ms3, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -73,7 +79,8 @@ table:
   - {task: kitchen/ms3, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/ms4, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: K-MS-4, metric: success_rate}}
   - {task: kitchen/ms4, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/ms4, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -81,7 +88,8 @@ table:
   - {task: kitchen/ms4, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/ms5, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_project_page, table: main, method: PSL, task: K-MS-5, metric: success_rate}}
   - {task: kitchen/ms5, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/ms5, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",

@@ -25,7 +25,8 @@ sweeps:
 
 table:
   - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/lift, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -33,7 +34,8 @@ table:
   - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/door, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -41,7 +43,8 @@ table:
   - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: metaworld/disassemble, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -49,7 +52,8 @@ table:
   - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/microwave, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -57,7 +61,8 @@ table:
   - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/slide_cabinet, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -65,7 +70,8 @@ table:
   - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/light_switch, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -73,7 +79,8 @@ table:
   - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/top_left_burner, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -81,7 +88,8 @@ table:
   - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/kettle, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -89,7 +97,8 @@ table:
   - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/lift, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -97,7 +106,8 @@ table:
   - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/push, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
@@ -105,7 +115,8 @@ table:
   - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
      metric: stages_completed}
   - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
-     metric: success_rate,
+     metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
