@@ -32,12 +32,12 @@ class ConfigError(ValueError):
     pass
 
 
-def check_writable(path: Path, what: str) -> None:
-    """`path` (a file or folder to be made) can be created: its nearest existing ancestor is a
-    folder this process can write in. Probed there, so that nothing is created before every
-    input is checked."""
+def check_writable(path: Path, what: str, folder: bool = True) -> None:
+    """`path` (a folder, or with folder=False a file, to be made or written over) can be
+    created: its nearest existing ancestor is a folder this process can write in. Probed there,
+    so that nothing is created before every input is checked."""
     ancestor = Path(path).absolute()
-    if ancestor.is_file():   # a file written over: its folder must take the new one
+    if not folder and ancestor.is_file():   # a file written over: its folder takes the new one
         ancestor = ancestor.parent
     while not ancestor.exists() and ancestor != ancestor.parent:
         ancestor = ancestor.parent

@@ -99,7 +99,7 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 2
     try:
-        check_writable(args.out, "--out")
+        check_writable(args.out, "--out", folder=False)
     except ConfigError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

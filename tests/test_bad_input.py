@@ -167,11 +167,12 @@ def test_incompatible_algorithm_is_rejected():
     assert algos.module("ppo").incompatibility(obs, Categorical(4)) is None
 
 
-@pytest.mark.parametrize("where", ["under_a_file", "under_proc"])
+@pytest.mark.parametrize("where", ["under_a_file", "a_file", "under_proc"])
 def test_an_unusable_run_folder_is_one_line_and_exit_2(tmp_path, where):
     blocker = tmp_path / "a_file"
     blocker.write_text("")
-    folder = blocker / "run" if where == "under_a_file" else Path("/proc/reprobench_run")
+    folder = {"under_a_file": blocker / "run", "a_file": blocker,
+              "under_proc": Path("/proc/reprobench_run")}[where]
     result = run_cli("bench.train", "budget=smoke", f"hydra.run.dir={folder}")
     assert result.returncode == 2 and "Traceback" not in result.stdout + result.stderr
     lines = result.stderr.strip().splitlines()
