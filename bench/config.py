@@ -59,6 +59,20 @@ class ToolParser(argparse.ArgumentParser):
     def error(self, message: str):
         self.exit(2, f"error: {message}; see --help\n")
 
+    def writable(self, path: Path, what: str, folder: bool = True) -> None:
+        """An output argument that cannot be written: one line and exit 2, as bad arguments."""
+        try:
+            check_writable(path, what, folder)
+        except ConfigError as error:
+            self.exit(2, f"error: {error}\n")
+
+
+def compose_config(*overrides: str) -> DictConfig:
+    """The run config these overrides make, as `python -m bench.train` would compose it (for
+    tools that build a task or an algorithm outside a run)."""
+    with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
+        return compose("config", overrides=list(overrides))
+
 
 def options(group: str) -> list[str]:
     root = CONF_DIR / group

@@ -14,6 +14,9 @@ from pathlib import Path
 from bench.record import atomic_write
 
 REGENERATE = "python -m bench.plots"
+UR10_TAB4_5, WBM_TAB4_5, WBM_TAB6_7, WBM_TAB8_9 = (
+    f"python -m bench.reproduce experiment={name}"
+    for name in ("ur10_tab4_5", "wbm_tab4_5", "wbm_tab6_7", "wbm_tab8_9"))
 
 
 @dataclass(frozen=True)
@@ -46,20 +49,20 @@ FIGURES = (
            ("ur10_tab4_5/ur10_reach_fixed_curves.png", "ur10_tab4_5/ur10_reach_curves.png"),
            f"Q-learning and DQN on the thesis's protocol (one fixed target) and on held-out "
            f"targets. {UR10_CURVES}",
-           "python -m bench.reproduce experiment=ur10_tab4_5"),
+           UR10_TAB4_5),
     Figure(UR10, "Fig. 4-8", "Comparison after training",
            "100 exploiting episodes of the trained Q-table vs an untrained robot (22.52 vs 32.34 "
            "steps)",
            ("ur10_tab4_5/paper_vs_ours.png",),
            "Bars of every Tab. 4-5 row beside the thesis's numbers (IQM, 95% CI, 5 seeds).",
-           "python -m bench.reproduce experiment=ur10_tab4_5"),
+           UR10_TAB4_5),
     Figure(UR10, "Fig. 4-11", "Evaluation of the agent for reach",
            "DQN's (a) steps per episode and (b) Keras 'accuracy' over 200 episodes",
            ("ur10_tab4_5/ur10_reach_fixed_curves.png",),
            f"(a) only: {UR10_CURVES} Keras's accuracy of a Q-value regression measures nothing "
            "the task asks for; what tracks the network's fit, the TD loss, is in each run's "
            "train.csv.",
-           "python -m bench.reproduce experiment=ur10_tab4_5"),
+           UR10_TAB4_5),
     Figure(UR10, "Fig. 4-12", "Tip pose",
            "the tip's positions in episodes 0, 100 and 200 of DQN's training",
            missing="not drawn yet: UR10 runs record no tip paths (issue 18)"),
@@ -68,7 +71,7 @@ FIGURES = (
            "> 30)",
            ("ur10_tab4_5/paper_vs_ours.png",),
            "The same bars as Fig. 4-8: DQN's and the random policy's rows.",
-           "python -m bench.reproduce experiment=ur10_tab4_5"),
+           UR10_TAB4_5),
     Figure(UR10, "Fig. 4-14", "Steps to reach the target",
            "renders of the arm at each of the three joint moves of the optimal path",
            missing="not drawn yet: the suite renders no UR10 frames (issue 18)"),
@@ -77,7 +80,7 @@ FIGURES = (
            ("ur10_tab4_5/ur10_pick_place_fixed_curves.png",
             "ur10_tab4_5/ur10_pick_place_curves.png"),
            f"Steps only, as Fig. 4-11. {UR10_CURVES}",
-           "python -m bench.reproduce experiment=ur10_tab4_5"),
+           UR10_TAB4_5),
     Figure(UR10, "Fig. 4-17", "Assembly of hexagons with the magnetic balls",
            "six balls placed one by one at a hexagon's vertices",
            missing="no task yet: `ur10/hexagon` is issue 18"),
@@ -87,41 +90,41 @@ FIGURES = (
            "Final-policy evaluations against env steps (IQM over 5 seeds, 95% CI), at <= 1% of the "
            "thesis's steps; the training return the thesis plots is each run's train.csv "
            "`episode_return`.",
-           "python -m bench.reproduce experiment=wbm_tab4_5"),
+           WBM_TAB4_5),
     Figure(WBM, "Fig. 7b", "Navigation, active wheel control",
            "training return of PPO with 4 and 8 wheel-speed actions, linear and tanh heads",
            ("wbm_tab4_5/kelo_navigation_active4_curves.png",
             "wbm_tab4_5/kelo_navigation_active8_curves.png"),
            "As Fig. 7a.",
-           "python -m bench.reproduce experiment=wbm_tab4_5"),
+           WBM_TAB4_5),
     Figure(WBM, "Fig. 7c", "Manipulation",
            "training return of position vs velocity control",
            ("wbm_tab6_7/kelo_manipulation_curves.png",
             "wbm_tab6_7/kelo_manipulation_velocity_curves.png"),
            "Evaluations against env steps, 3 seeds (the thesis: 5).",
-           "python -m bench.reproduce experiment=wbm_tab6_7"),
+           WBM_TAB6_7),
     Figure(WBM, "Fig. 7d", "Whole-body manipulation",
            "each level's training return, HRL from scratch vs over pre-trained levels",
            ("wbm_tab8_9/kelo_whole_body_curves.png",),
            "The whole task's evaluations against env steps, per method; per-level returns are "
            "not drawn yet (issue 18).",
-           "python -m bench.reproduce experiment=wbm_tab8_9"),
+           WBM_TAB8_9),
     Figure(WBM, "Fig. 8", "Trajectories to goals at different angles",
            "PPO's and SAC's base paths to four goals, against the straight line",
            ("wbm_tab4_5/kelo_navigation_trajectories.png",),
            "The final policy's evaluation paths of every seed.",
-           "python -m bench.reproduce experiment=wbm_tab4_5"),
+           WBM_TAB4_5),
     Figure(WBM, "Fig. 9", "Position vs velocity control for manipulation",
            "sample end-effector paths and the joint positions over time",
            ("wbm_tab6_7/kelo_manipulation_trajectories.png",
             "wbm_tab6_7/kelo_manipulation_velocity_trajectories.png"),
            "End-effector paths only; joint positions over time are not drawn yet (issue 18).",
-           "python -m bench.reproduce experiment=wbm_tab6_7"),
+           WBM_TAB6_7),
     Figure(WBM, "Fig. 10", "HRL agents for whole-body manipulation",
            "end-effector paths from 2.5 m, pre-trained levels vs from scratch",
            ("wbm_tab8_9/kelo_whole_body_trajectories.png",),
            "The final policy's evaluation paths of every seed.",
-           "python -m bench.reproduce experiment=wbm_tab8_9"),
+           WBM_TAB8_9),
     Figure(PSL, "Fig. C.1", "Camera view learning performance ablation",
            "RS-Can success against trials from wrist, fixed and wrist+fixed views (wrist 4x and "
            "3x faster)",

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from bench.config import ConfigError, ToolParser, check_writable
+from bench.config import ToolParser
 from bench.record import atomic_write
 from bench.reference import (
     PROJECT_ROOT,
@@ -98,11 +98,7 @@ def main(argv=None) -> int:
         print(f"error: no records folder {', '.join(missing)}; pass --records DIR with run folders",
               file=sys.stderr)
         return 2
-    try:
-        check_writable(args.out, "--out", folder=False)
-    except ConfigError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+    parser.writable(args.out, "--out", folder=False)
     parts = [load_runs(p) for p in args.records]
     runs = pd.concat(parts, ignore_index=True)
     if runs.empty:

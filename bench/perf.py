@@ -25,7 +25,7 @@ from pathlib import Path
 import pandas as pd
 import torch
 
-from bench.config import ToolParser
+from bench.config import ToolParser, compose_config
 from bench.record import atomic_write
 from bench.reference import PROJECT_ROOT
 
@@ -71,17 +71,9 @@ def side_by_side(baseline, ours, work: int, rounds: int) -> tuple[float, float]:
 
 
 # --- P1: adapter overhead ------------------------------------------------------------------
-def _cfg(*overrides):
-    from hydra import compose, initialize_config_dir
-
-    from bench.config import CONF_DIR
-    with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
-        return compose("config", overrides=list(overrides))
-
-
 def _task(task: str, *overrides) -> dict:
     import tasks
-    return tasks.plain(_cfg(f"task={task}", *overrides).task)
+    return tasks.plain(compose_config(f"task={task}", *overrides).task)
 
 
 def _ours(env, n: int):
@@ -192,7 +184,7 @@ def p3_learner_row(task: str, algo: str, steps: int, sb3_builder, overrides=(), 
     None without SB3) over `steps` env steps, both `warmup` steps in."""
     import algos
     import tasks
-    cfg = _cfg(f"task={task}", f"algo={algo}", *overrides)
+    cfg = compose_config(f"task={task}", f"algo={algo}", *overrides)
     torch.manual_seed(0)
     sb3 = sb3_builder(cfg)
     if sb3 is None:
@@ -221,7 +213,7 @@ def p3_dqn_row(steps: int, learning_starts_batches: int = 8) -> Row | None:
     it), past learning starts: our DQN's network, batch, replay, target, one update per step."""
     import tasks
     from bench import baselines
-    starts = learning_starts_batches * int(_cfg("algo=dqn").algo.batch_size)
+    starts = learning_starts_batches * int(compose_config("algo=dqn").algo.batch_size)
     return p3_learner_row(
         "ur10/reach", "dqn", steps,
         lambda cfg: baselines.sb3_dqn(tasks.make(cfg.task, seed=1), cfg.algo, starts),
@@ -251,8 +243,9 @@ def p3_drqv2_row(updates: int, rounds: int) -> Row:
     import tasks
     from bench import baselines
     batch_size = 256
-    cfg = _cfg("task=dmc/cartpole_swingup", "task.obs=fixed", "algo=drqv2",
-               f"algo.batch_size={batch_size}", "algo.num_seed_frames=0", "algo.buffer_size=10000")
+    cfg = compose_config("task=dmc/cartpole_swingup", "task.obs=fixed", "algo=drqv2",
+                         f"algo.batch_size={batch_size}", "algo.num_seed_frames=0",
+                         "algo.buffer_size=10000")
     env = tasks.make(cfg.task, seed=0)
     transitions = env.rollout(batch_size + 16, break_when_any_done=False)   # random actions
     with tempfile.TemporaryDirectory() as scratch:

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure  # not pyplot: no backend or global figure state to set up
 
-from bench.config import ConfigError, ToolParser, check_writable
+from bench.config import ToolParser, compose_config
 from bench.gallery import write_gallery
 from bench.record import TRAJECTORIES
 from bench.reference import (
@@ -129,17 +129,9 @@ def workspace_map(out_dir: Path) -> list[Path]:
     """UR10 Fig. 4-6: where the thesis's joint grid puts the tool tip, seen from above the table;
     the tips at a ball's height (within the catch radius) over the target region are where the
     UR10 tasks' targets can be. From the task config and the arm model alone, no records."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-
-    from bench.config import CONF_DIR
     from tasks import plain
     from tasks.ur10_model import TargetSampler, grid_world
-    if GlobalHydra.instance().is_initialized():
-        cfg = plain(compose("config", overrides=["task=ur10/reach"]).task)
-    else:
-        with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
-            cfg = plain(compose("config", overrides=["task=ur10/reach"]).task)
+    cfg = plain(compose_config("task=ur10/reach").task)
     world = grid_world(cfg)
     table, region = cfg["geometry"]["table"], np.array(cfg["target_region"])
     catching = TargetSampler(world, cfg).catching_ee
@@ -270,11 +262,7 @@ def main(argv=None) -> int:
     if runs.empty:
         print(f"error: no run records (summary.json) under {args.records}", file=sys.stderr)
         return 2
-    try:
-        check_writable(args.out, "--out")
-    except ConfigError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+    parser.writable(args.out, "--out")
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
                + trajectory_plots(runs, args.out) + workspace_map(args.out))
     for path in written:

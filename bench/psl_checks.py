@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 import tasks
-from bench.config import ToolParser
+from bench.config import ToolParser, compose_config
 from bench.record import atomic_write
 
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
@@ -38,20 +38,12 @@ def all_tasks() -> list[str]:
     return [t for t in options("task") if t.split("/")[0] in FAMILIES and not t.endswith("/base")]
 
 
-def _compose(*overrides):
-    from hydra import compose, initialize_config_dir
-
-    from bench.config import CONF_DIR
-    with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
-        return compose("config", overrides=list(overrides))
-
-
 def make(task: str, *overrides):
     import algos
     # The scripted skills take longer than PSL's 25 learner steps per stage (Meta-World's hand
     # moves 1 cm per step): the stage horizon of the SayCan rows (conf/experiment/psl_saycan_all).
-    cfg = _compose(f"task={task}", "task.method=psl", "task.obs=local_state", "algo=saycan",
-                   f"psl.stage_horizon={SCRIPTED_STAGE_HORIZON}", *overrides)
+    cfg = compose_config(f"task={task}", "task.method=psl", "task.obs=local_state",
+                         "algo=saycan", f"psl.stage_horizon={SCRIPTED_STAGE_HORIZON}", *overrides)
     env = tasks.make(cfg.task, seed=0)
     return env, algos.build(cfg.algo, env.observation_spec, env.action_spec)
 

@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from bench import leaderboard, plots
-from bench.config import ConfigError, ToolParser, check_writable
+from bench.config import ToolParser
 from bench.record import RECORD_FILES, atomic_write
 from bench.reference import (
     PROJECT_ROOT,
@@ -133,12 +133,8 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 2
     name = names[0]
-    try:
-        check_writable(args.root, "--root")
-        check_writable(args.plots, "--plots")
-    except ConfigError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+    parser.writable(args.root, "--root")
+    parser.writable(args.plots, "--plots")
     runs_dir, records_dir = args.root / "runs" / name, args.root / "records" / name
     if not args.no_run:
         for sweep in experiment_sweeps(name) or [{}]:
