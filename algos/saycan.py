@@ -40,12 +40,13 @@ class SayCan(Algorithm):
                                                            td["target_relative"].numpy(), step)
         scale = td["ee_scale"].numpy()
         action = np.zeros(self.action_dim)
-        # A proportional step toward the goal: controllers that lag their target (Meta-World's
-        # mocap hand) overshoot when asked for the whole displacement each step.
-        action[:3] = self.cfg["gain"] * move / scale[:3]
-        if not move.any():
-            # Hold still: bring a trailed target (a mocap, a persistent target) back to the hand.
-            action[:3] = -td["controller_lead"].numpy() / scale[:3]
+        # A proportional step toward the goal, from where the controller already heads: a target
+        # the hand trails (Meta-World's mocap, Kitchen's) is set `gain` of the way to the goal
+        # from the hand, never further, so it cannot run away while the hand is blocked (fingers
+        # on a bin's floor) and drag the hand off the object once it is free. `move` = 0 holds
+        # still. Robosuite's OSC starts from the current pose each step: its lead is 0.
+        lead = td["controller_lead"].numpy()
+        action[:3] = (self.cfg["gain"] * move - lead) / scale[:3]
         if len(scale) > 3:
             action[3:6] = turn / scale[3:6]
         action[-1] = grip

@@ -64,7 +64,7 @@ psl:
   cage_margin: 0.01    # ... at least cage_points of its points lie within this (m) of the gripper's
   cage_points: 5       #     collision spheres, and the gripper is commanded closed
   place_radius: 0.05   # place: the held object within this (m, xy) of the target's centre ...
-  place_height: 0.08   # ... and this (m, z)
+  place_height: 0.04   # ... and this (m, z): half the height the Sequencing module hangs it at
   push_distance: 0.05  # push: moved this far (m, xy)
   slide_distance: 0.1  # open/close a slide: moved this far (m) along it
   turn_angle: 0.3      # open/close/turn a hinge: turned this far (rad)

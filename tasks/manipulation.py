@@ -107,16 +107,17 @@ class Scene:
         return np.zeros(3)
 
     def teleport(self, q: np.ndarray, carried: tuple[str, ...] = ()) -> None:
-        """Set the arm to joints `q` (PSL's fast Sequencing mode); the free bodies in `carried`
-        (a grasped object) keep their pose relative to the hand."""
+        """Set the arm to joints `q` (PSL's fast Sequencing mode); the bodies in `carried` (a
+        grasped object) keep their pose relative to the hand, each moved by the free joint it
+        hangs from: its own, or an ancestor's (Meta-World's wrench, hammer and cube are geoms of
+        a child of the body that has the joint)."""
         model, data = self.model, self.data
         site = model.site(self.ee_site).id
         hand = _frame(data.site_xpos[site], data.site_xmat[site])
         held = {}
         for name in carried:
-            body = model.body(name).id
-            joint = model.body_jntadr[body]
-            if model.body_jntnum[body] and model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_FREE:
+            body = free_root(model, model.body(name).id)
+            if body is not None:
                 held[body] = np.linalg.inv(hand) @ _frame(data.xpos[body], data.xmat[body])
         for name, value in zip(self.arm_joints, q):
             joint = model.joint(name)
@@ -145,6 +146,16 @@ class Scene:
     def set_state(self, state: dict) -> None:
         set_mujoco_state(self.model, self.data, state["physics"])
         self.set_extra_state(state["extra"])
+
+
+def free_root(model: mujoco.MjModel, body: int) -> int | None:
+    """The body whose free joint moves `body` (itself or its nearest ancestor with a joint);
+    None where that joint is not free or there is none (welded to the world)."""
+    while body > 0 and not model.body_jntnum[body]:
+        body = model.body_parentid[body]
+    if body > 0 and model.jnt_type[model.body_jntadr[body]] == mujoco.mjtJoint.mjJNT_FREE:
+        return body
+    return None
 
 
 def _frame(position, rotation) -> np.ndarray:

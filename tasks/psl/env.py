@@ -216,7 +216,7 @@ class PSLEnv(SceneTask):
         ep = self.ep
         stage = self.plan[min(ep.stage, len(self.plan) - 1)]
         ee = self.sequencer.ee_position()
-        focus = ep.held if stage.operator == "place" and ep.held else stage.object
+        focus = ep.held if stage.operator == "place" and ep.held else self.sequencer.aim(stage)
         where = seen.position(focus)
         target = seen.position(stage.object) if stage.operator == "place" else None
         ep.estimates = {"object": np.zeros(3) if where is None else where - ee,

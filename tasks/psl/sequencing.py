@@ -37,13 +37,20 @@ def robot_bodies(model: mujoco.MjModel, arm_joints) -> list[int]:
     return [b for b in range(model.nbody) if under(b)]
 
 
-def object_geoms(model: mujoco.MjModel, grounding: dict) -> list[int]:
+def grasp_label(label: str) -> str:
+    """The segmenter's label for the part of an object a grasp aims at (`grasp_part`)."""
+    return f"{label} (grasp)"
+
+
+def object_geoms(model: mujoco.MjModel, grounding: dict, key: str = "part") -> list[int]:
     """The geoms a label's pixels come from: every geom of its bodies, or with `part: {site,
     radius}` only those of its bodies within `radius` of the site, both taken in the body's own
-    frame (the model's geometry, not the scene's state): a handle that is a geom of its door."""
+    frame (the model's geometry, not the scene's state): a handle that is a geom of its door.
+    `key="grasp_part"`: the part a grasp aims at, where the object is grasped by one part and
+    placed as a whole (Meta-World's wrench: by its handle, its ring over the peg)."""
     bodies = [model.body(name).id for name in grounding["bodies"]]
     geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] in bodies]
-    part = grounding.get("part")
+    part = grounding.get(key)
     if part:
         site = model.site(part["site"])
         geoms = [g for g in geoms if model.geom_bodyid[g] == site.bodyid[0]
@@ -91,6 +98,8 @@ class Sequencer:
         on_robot = np.flatnonzero(np.isin(model.geom_bodyid, self.robot_body_ids))
         labels = {label: [geoms[g] for g in object_geoms(model, g)]
                   for label, g in grounding.items()}
+        labels.update({grasp_label(label): [geoms[g] for g in object_geoms(model, g, "grasp_part")]
+                       for label, g in grounding.items() if "grasp_part" in g})
         segmenter = SimulatorSegmenter(geoms, labels, robot_bodies=[geoms[g] for g in on_robot])
         low, high = cfg["workspace"]
         self.perception = ScenePerception(segmenter, np.asarray(low, float),
@@ -130,12 +139,18 @@ class Sequencer:
         return self.scene.data.site_xpos[self.ee_site].copy()
 
     # ----------------------------------------------------------------------------- the target
+    def aim(self, stage: plan_module.Stage) -> str:
+        """The label a stage aims at: a grasp at its object's grasp part, if it has one."""
+        if stage.operator == "grasp" and "grasp_part" in self.grounding[stage.object]:
+            return grasp_label(stage.object)
+        return stage.object
+
     def target_position(self, stage: plan_module.Stage, seen: Snapshot, held: str | None,
                         back_off: float = 1.0) -> np.ndarray | None:
         """Where the end effector goes for a stage: above the object to grasp, above the target
         region with the held object hanging over it, or beside the handle/knob to act on;
         `back_off` scales the distance kept from the object (when the first pose collides)."""
-        where = seen.position(stage.object)
+        where = seen.position(self.aim(stage))
         if where is None:
             return None
         seq = self.seq

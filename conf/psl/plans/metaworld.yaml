@@ -34,14 +34,16 @@ tasks:
     plan: [["green wrench", "grasp"], ["maroon peg", "place"]]
     saycan_plan: ["grasp wrench", "lift wrench"]          # ours
     objects:
-      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03}
+      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03,
+                       grasp_part: {site: RoundNut-8, radius: 0.02}}
       "maroon peg": {stage: peg, bodies: [peg]}
   disassemble:
     description: "remove the green wrench from the peg"
     plan: [["green wrench", "grasp"]]
     saycan_plan: ["grasp wrench", "lift wrench"]          # ours
     objects:
-      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03}
+      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03,
+                       grasp_part: {site: RoundNut-8, radius: 0.02}}
       "peg": {stage: peg, bodies: [peg]}
   hammer:
     description: "use the red hammer to push in the nail"
