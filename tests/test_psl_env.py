@@ -76,6 +76,39 @@ def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
     assert last["stage_1_done"].item() == 1   # robosuite Lift: a one-stage plan
 
 
+def test_saycan_solves_two_stage_assembly_carrying_the_wrench_by_its_handle():
+    """Meta-World's wrench hangs from its parent's free joint: a teleport must carry it. It is
+    grasped by its handle (grasp_part) and placed as a whole, ring over the peg; both stages'
+    checks fire and the task's own success holds."""
+    env, saycan = make("metaworld/assembly", "psl.stage_horizon=50")
+    assert env.sequencer.aim(env.plan[0]).endswith("(grasp)")
+    steps = episode(env, saycan)
+    last = steps[-1]
+    assert last["stage_1_done"].item() == 1 and last["stage_2_done"].item() == 1
+    assert last["success"].item() and last["seq_failed"].item() == 0
+
+
+def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
+    from tasks.manipulation import _frame, free_root
+    env, _ = make("metaworld/assembly")
+    env.reset()
+    scene = env.scene
+    model, data = scene.model, scene.data
+    wrench, root = model.body("asmbly_peg").id, model.body("RoundNut").id
+    assert free_root(model, wrench) == root
+    assert free_root(model, model.body("peg").id) is None   # welded to the world
+
+    def relative():
+        site = model.site(scene.ee_site).id
+        hand = _frame(data.site_xpos[site], data.site_xmat[site])
+        return np.linalg.inv(hand) @ _frame(data.xpos[wrench], data.xmat[wrench])
+    before, q = relative(), env.sequencer.arm_q()
+    start = data.xpos[wrench].copy()
+    scene.teleport(q + 0.2, carried=("asmbly_peg",))
+    assert np.linalg.norm(data.xpos[wrench] - start) > 0.05   # it moved with the hand
+    np.testing.assert_allclose(relative(), before, atol=1e-6)
+
+
 def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
     # no target pose to try: no IK solution
     env, saycan = make("robosuite/lift", "seq.back_off=[]")

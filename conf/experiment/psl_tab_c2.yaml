@@ -21,9 +21,12 @@ hydra:
       task: metaworld/bin_picking,metaworld/assembly,metaworld/hammer
       seed: 0,1,2
 
-# PSL first, then SayCan (one evaluation each), then E2E.
+# PSL first (the paper's 25 learner steps per stage, then 50: Meta-World's hand moves at most
+# 1 cm and its fingers take ~15 steps to close, so the scripted skills need ~25-30 steps for a
+# grasp alone), then SayCan (one evaluation each), then E2E.
 sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac}
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.stage_horizon: 50}
   - {algo: saycan, task.method: psl, task.obs: local_state, plan.prompt: skills,
      psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
   - {algo: sac}
@@ -33,17 +36,30 @@ table_files:
   psl_fig_c3: [C.3]
 table:
   # PSL: final success, per-stage success, and how fast it gets there (Fig. C.3's x-axes)
-  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl},
+  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
-  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl},
+  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
-  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl},
+  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
+  # the same with 50 learner steps per stage
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
   # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
   - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
@@ -84,33 +100,45 @@ table:
      paper: {source: psl_appendix, table: C.2, method: TAMP, task: MW-Hammer, metric: success_rate}}
   # Fig. C.3's two x-axes: trials (training episodes) and learner steps to 0.9 success; for E2E,
   # the steps to its own final success (the issue's target: PSL in <= 1/5 of those)
-  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
      x: env_steps, in_table: C.3}
-  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed, in_table: C.3}
-  - {task: metaworld/bin_picking, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stage_1_done, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
      x: env_steps, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stage_1_done, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/hammer, algo: sac, label: "E2E (SAC, state)", metric: success_rate, reach: final,
      x: env_steps, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, 50 steps/stage)", metric: stage_1_done, in_table: C.3}

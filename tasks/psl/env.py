@@ -69,9 +69,11 @@ class StageMonitor:
             target, moved = seen.position(stage.object), seen.position(held)
             if target is None or moved is None:
                 return False
+            # A target's own height, if its data has one (from its suite's success condition).
+            height = self.grounding[stage.object].get("place_height", psl["place_height"])
             offset = moved - target
             return bool(np.linalg.norm(offset[:2]) < float(psl["place_radius"])
-                        and abs(offset[2]) < float(psl["place_height"]))
+                        and abs(offset[2]) < float(height))
         now = seen.position(stage.object)
         if now is None or start["start"] is None:
             return False

@@ -26,6 +26,13 @@ skills:
 # cube, 3 cm above the wrench, 5 cm above the hammer; planseqlearn/mnm/metaworld_mp_env.py):
 # from seq.approach_height's 8 cm the scripted grasp (algo=saycan) finished no grasp in 25 steps
 # on bin picking (0 of 5 episodes), from 2 cm 3 of 5.
+# place_height: OURS, from Meta-World's success condition (the cube within 5 cm of the goal on
+# the blue bin's floor): the cube's estimated centre within 1 cm (z) of the bin's (the mean of
+# its walls' and floor's points) is the cube at rest on that floor; psl.place_height's 4 cm holds
+# while it is still carried 5 cm above it, and ends the episode before it is in.
+# grasp_part: OURS: the wrench is grasped by its handle (Meta-World's own scripted policy aims at
+# the handle's site RoundNut-8) and placed as a whole, its ring over the peg; the mean of the
+# whole wrench lies in the ring's hole, where the fingers close on nothing.
 # saycan_plan: OURS (the paper prints no SayCan plans). The library has no skill that puts the
 # wrench on a peg, so MW-Assembly's skill plan stops at lifting it.
 tasks:
@@ -58,5 +65,5 @@ tasks:
     saycan_plan: ["grasp cube", "place cube in blue bin"]  # ours
     objects:
       "cube in red bin": {stage: cube, bodies: [objA], approach_height: 0.02}
-      "blue bin": {stage: blue bin, bodies: [binB]}
+      "blue bin": {stage: blue bin, bodies: [binB], place_height: 0.01}
       "red bin": {stage: red bin, bodies: [binA]}
