@@ -50,6 +50,9 @@ def runs(tmp_path):
         # E2E, 500-step episodes, reaches its own final 0.4 at 3k steps
         write_run(tmp_path, "metaworld/assembly", "sac", seed, [0.0, 0.0, 0.2, 0.4],
                   episode_length=500)
+        # PSL with 50 learner steps per stage: its own rows, never mixed into the 25-step ones
+        write_run(tmp_path, "metaworld/assembly", "sac", seed, [0.0, 0.0, 0.1],
+                  variant=f"psl.stage_horizon=50,{PSL}")
         # PSL on hammer never gets to 0.9
         write_run(tmp_path, "metaworld/hammer", "sac", seed, [0.0, 0.1, 0.2], variant=PSL)
     return load_runs(tmp_path)
@@ -60,7 +63,10 @@ def test_psl_and_e2e_of_one_algorithm_are_two_rows(runs):
     psl = row(table, task="metaworld/assembly", label="PSL (SAC, local state)",
               metric="success_rate")
     e2e = row(table, task="metaworld/assembly", label="E2E (SAC, state)", metric="success_rate")
-    assert psl.n_seeds == e2e.n_seeds == 3
+    longer = row(table, task="metaworld/assembly", label="PSL (SAC, local state, 50 steps/stage)",
+                 metric="success_rate")
+    assert psl.n_seeds == e2e.n_seeds == longer.n_seeds == 3
+    assert longer["mean"] == pytest.approx(0.1)
     assert psl["mean"] == pytest.approx((1.0 + 1.0 + 0.8) / 3) and e2e["mean"] == pytest.approx(0.4)
     assert psl.paper_value == 1.0 and e2e.paper_value == 0.4
     # the paper's PSL and E2E learn from pixels with DrQ-v2: declared not comparable
@@ -79,7 +85,8 @@ def test_raps_and_tamp_are_reference_only_with_the_reason(runs):
 
 def test_time_to_reach_counts_the_runs_that_got_there(runs):
     table = reproduce.experiment_table("psl_tab_c2", runs)
-    trials = row(table, task="metaworld/assembly", metric="episodes to success_rate >= 0.9")
+    trials = row(table, task="metaworld/assembly", label="PSL (SAC, local state)",
+                 metric="episodes to success_rate >= 0.9")
     steps = row(table, task="metaworld/assembly", label="PSL (SAC, local state)",
                 metric="env_steps to success_rate >= 0.9")
     assert trials.n_seeds == steps.n_seeds == 2 and trials.arrival == pytest.approx(2 / 3)
@@ -132,7 +139,10 @@ def test_every_psl_row_has_its_paper_value_and_a_sweep_that_runs_it(name):
         if spec.get("reference_only"):
             continue
         cfg = experiment_config(spec.get("experiment", name))
-        wanted = {"task": spec["task"], "algo": spec["algo"], **(spec.get("variant") or {})}
+        variant = spec.get("variant") or {}
+        if isinstance(variant, str):   # an exact override string, as Hydra names the run
+            variant = variant_overrides(variant)
+        wanted = {"task": spec["task"], "algo": spec["algo"], **variant}
         assert any(_sweep_runs(cfg, sweep, wanted) for sweep in cfg.get("sweeps") or [{}]), \
             (name, spec)
 
