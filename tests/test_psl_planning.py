@@ -184,6 +184,22 @@ def test_plan_straight_line_and_invalid_ends(kin, scene, wall):
         plan_path(kin, ok, q_a, q_b, planner="aitstar")
 
 
+def test_plan_from_a_start_just_past_a_joint_limit(kin, scene, wall):
+    """MuJoCo's soft limits let a joint pushed to its stop sit a little past it: OMPL refuses
+    such a start, so the planner starts inside the bounds and the path still begins at it."""
+    q_a, q_b, cloud = wall
+    kin.sync(scene.data)
+    def ok(q):   # as the Sequencing module checks a state: collisions only, where the robot is
+        return not cloud.collides(*kin.spheres(q))
+    past = q_a.copy()
+    past[6] = kin.upper[6] + 1e-3   # the last wrist joint: the hand turns, the wall stays in the way
+    assert ok(past) and not all(ok(q) for q in densify([past, q_b], 0.01))
+    result = plan_path(kin, ok, past, q_b, seed=0)
+    assert result.status == "exact"
+    np.testing.assert_array_equal(result.path[0], past)
+    assert all(ok(q) for q in densify(result.path, 0.01))
+
+
 def test_densify():
     path = [np.zeros(2), np.array([0.1, -0.05]), np.array([0.1, -0.05])]
     dense = densify(path, 0.03)

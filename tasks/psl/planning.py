@@ -417,9 +417,14 @@ def _ompl_plan(kin: ArmKinematics, is_valid, q_start, q_goal, budget: int, plann
     # half of `resolution` so that the final check at `resolution` (other points) rarely disagrees.
     si.setStateValidityCheckingResolution(0.5 * resolution / space.getMaximumExtent())
     si.setup()
+    # OMPL refuses a start outside the bounds, and MuJoCo's soft limits let a joint pushed
+    # against its stop sit a little past it (~1 mrad on Meta-World's Sawyer after a grasp): plan
+    # from the nearest state inside; the path still begins at q_start (verified by the caller).
     start, goal = space.allocState(), space.allocState()
+    inside_start = np.clip(q_start, kin.lower, kin.upper)
+    inside_goal = np.clip(q_goal, kin.lower, kin.upper)
     for i in range(n):
-        start[i], goal[i] = float(q_start[i]), float(q_goal[i])
+        start[i], goal[i] = float(inside_start[i]), float(inside_goal[i])
     pdef = ob.ProblemDefinition(si)
     pdef.setStartAndGoalStates(start, goal)
     if planner == "bitstar":
