@@ -21,13 +21,13 @@ hydra:
       task: metaworld/bin_picking,metaworld/assembly,metaworld/hammer
       seed: 0,1,2
 
-# PSL first (the paper's 25 learner steps per stage; then 50 on assembly and hammer: Meta-World's
+# PSL first (the paper's 25 learner steps per stage; then 50 on assembly: Meta-World's
 # hand moves at most 1 cm and its fingers take ~15 steps to close, so the scripted skills need
 # ~25-30 steps for a grasp alone), then SayCan (one evaluation each), then E2E.
 sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac}
   - {task.method: psl, task.obs: local_state, algo: sac, psl.stage_horizon: 50,
-     task: "metaworld/assembly,metaworld/hammer"}
+     task: metaworld/assembly}
   - {algo: saycan, task.method: psl, task.obs: local_state, plan.prompt: skills,
      psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
   - {algo: sac}
@@ -54,10 +54,6 @@ table:
      label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, comparable: false,
-     note: "SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the paper: DrQ-v2 on the wrist camera",
-     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
   # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
   - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
      note: "SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera",
@@ -130,8 +126,4 @@ table:
   - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, 50 steps/stage)", metric: stage_1_done, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, 50 steps/stage)", metric: stage_1_done, in_table: C.3}
