@@ -88,6 +88,26 @@ def test_saycan_solves_two_stage_assembly_carrying_the_wrench_by_its_handle():
     assert last["success"].item() and last["seq_failed"].item() == 0
 
 
+def test_a_place_target_may_hold_to_its_own_height():
+    """Meta-World's blue bin: the cube placed is the cube at rest within 1 cm (z) of the bin's
+    estimated centre; psl.place_height's 4 cm would end the episode while it is still carried."""
+    env, _ = make("metaworld/bin_picking")
+    place = env.plan[1]
+    assert place.operator == "place" and env.grounding[place.object]["place_height"] == 0.01
+    held = env.plan[0].object
+
+    class Seen:   # estimated positions only: the place check reads nothing else
+        def __init__(self, height):
+            self.at = {place.object: np.array([0.1, 0.7, 0.035]),
+                       held: np.array([0.1, 0.7, 0.035 + height])}
+
+        def position(self, label):
+            return self.at.get(label)
+    assert env.monitor.holds(place, {}, Seen(0.005), held, gripper=1.0)
+    assert not env.monitor.holds(place, {}, Seen(0.02), held, gripper=1.0)
+    assert env.cfg["psl"]["place_height"] > 0.02   # the default would have held at 2 cm
+
+
 def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
     from tasks.manipulation import _frame, free_root
     env, _ = make("metaworld/assembly")
