@@ -106,8 +106,8 @@ def test_plans_name_known_objects_and_operators(task):
         assert [op for _, op in e["plan"]] != e["stage_operators"]   # only where they differ
     assert len(e["objects"]) >= 2   # a wrong-object plan has another object to pick
     for name, grounding in e["objects"].items():
-        assert set(grounding) <= {"stage", "bodies", "joint", "part", "grasp_part", "approach_height",
-                                 "place_height"}, name
+        assert set(grounding) <= {"stage", "bodies", "joint", "part", "grasp_part",
+                                  "approach_height", "place_height"}, name
         assert grounding["stage"] and grounding["bodies"], name
 
 

@@ -192,7 +192,7 @@ def test_plan_from_a_start_just_past_a_joint_limit(kin, scene, wall):
     def ok(q):   # as the Sequencing module checks a state: collisions only, where the robot is
         return not cloud.collides(*kin.spheres(q))
     past = q_a.copy()
-    past[6] = kin.upper[6] + 1e-3   # the last wrist joint: the hand turns, the wall stays in the way
+    past[6] = kin.upper[6] + 1e-3   # the last wrist joint: the hand turns, the wall stays put
     assert ok(past) and not all(ok(q) for q in densify([past, q_b], 0.01))
     result = plan_path(kin, ok, past, q_b, seed=0)
     assert result.status == "exact"

@@ -49,7 +49,7 @@ task:
     cage_margin: 0.01
     cage_points: 5
     place_radius: 0.05
-    place_height: 0.08
+    place_height: 0.04
     push_distance: 0.05
     slide_distance: 0.1
     turn_angle: 0.3
@@ -118,7 +118,7 @@ name: psl_saycan_all
 seed: 0
 threads: 1
 num_envs: 1
-progress: false
+progress: true
 plan:
   source: cached
   prompt: skills
@@ -151,7 +151,7 @@ psl:
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3

@@ -49,7 +49,7 @@ task:
     cage_margin: 0.01
     cage_points: 5
     place_radius: 0.05
-    place_height: 0.08
+    place_height: 0.04
     push_distance: 0.05
     slide_distance: 0.1
     turn_angle: 0.3
@@ -120,7 +120,7 @@ name: psl_tab_c2
 seed: 1
 threads: 1
 num_envs: 1
-progress: false
+progress: true
 plan:
   source: cached
   prompt: stages
@@ -153,7 +153,7 @@ psl:
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3
@@ -168,6 +168,11 @@ sweeps:
 - task.method: psl
   task.obs: local_state
   algo: sac
+- task.method: psl
+  task.obs: local_state
+  algo: sac
+  psl.stage_horizon: 50
+  task: metaworld/assembly
 - algo: saycan
   task.method: psl
   task.obs: local_state
@@ -185,10 +190,11 @@ table_files:
 table:
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -197,10 +203,11 @@ table:
     metric: success_rate
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -209,20 +216,37 @@ table:
     metric: success_rate
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2
     method: PSL
     task: MW-Hammer
     metric: success_rate
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, 50 steps/stage)
+  metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the
+    paper: DrQ-v2 on the wrist camera'
+  paper:
+    source: psl_appendix
+    table: C.2
+    method: PSL
+    task: MW-Assembly
+    metric: success_rate
 - task: metaworld/bin_picking
   algo: sac
   label: E2E (SAC, state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -233,6 +257,8 @@ table:
   algo: sac
   label: E2E (SAC, state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -243,6 +269,8 @@ table:
   algo: sac
   label: E2E (SAC, state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -359,8 +387,7 @@ table:
     metric: success_rate
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -368,8 +395,7 @@ table:
   in_table: C.3
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -384,22 +410,19 @@ table:
   in_table: C.3
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stages_completed
   in_table: C.3
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stage_1_done
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -407,8 +430,7 @@ table:
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -423,22 +445,19 @@ table:
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stages_completed
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stage_1_done
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -446,8 +465,7 @@ table:
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -462,15 +480,27 @@ table:
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stages_completed
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
+  metric: stage_1_done
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, 50 steps/stage)
+  metric: success_rate
+  reach: converged
+  x: episodes
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, 50 steps/stage)
   metric: stage_1_done
   in_table: C.3

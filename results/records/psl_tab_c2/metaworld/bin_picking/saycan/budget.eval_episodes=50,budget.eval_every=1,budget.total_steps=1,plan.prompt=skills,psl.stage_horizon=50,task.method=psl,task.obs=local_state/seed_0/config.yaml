@@ -49,7 +49,7 @@ task:
     cage_margin: 0.01
     cage_points: 5
     place_radius: 0.05
-    place_height: 0.08
+    place_height: 0.04
     push_distance: 0.05
     slide_distance: 0.1
     turn_angle: 0.3
@@ -115,7 +115,7 @@ name: psl_tab_c2
 seed: 0
 threads: 1
 num_envs: 1
-progress: false
+progress: true
 plan:
   source: cached
   prompt: skills
@@ -148,7 +148,7 @@ psl:
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3
@@ -163,6 +163,11 @@ sweeps:
 - task.method: psl
   task.obs: local_state
   algo: sac
+- task.method: psl
+  task.obs: local_state
+  algo: sac
+  psl.stage_horizon: 50
+  task: metaworld/assembly
 - algo: saycan
   task.method: psl
   task.obs: local_state
@@ -180,10 +185,11 @@ table_files:
 table:
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -192,10 +198,11 @@ table:
     metric: success_rate
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -204,20 +211,37 @@ table:
     metric: success_rate
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2
     method: PSL
     task: MW-Hammer
     metric: success_rate
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, 50 steps/stage)
+  metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the
+    paper: DrQ-v2 on the wrist camera'
+  paper:
+    source: psl_appendix
+    table: C.2
+    method: PSL
+    task: MW-Assembly
+    metric: success_rate
 - task: metaworld/bin_picking
   algo: sac
   label: E2E (SAC, state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -228,6 +252,8 @@ table:
   algo: sac
   label: E2E (SAC, state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -238,6 +264,8 @@ table:
   algo: sac
   label: E2E (SAC, state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera'
   paper:
     source: psl_appendix
     table: C.2
@@ -354,8 +382,7 @@ table:
     metric: success_rate
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -363,8 +390,7 @@ table:
   in_table: C.3
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -379,22 +405,19 @@ table:
   in_table: C.3
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stages_completed
   in_table: C.3
 - task: metaworld/bin_picking
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stage_1_done
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -402,8 +425,7 @@ table:
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -418,22 +440,19 @@ table:
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stages_completed
   in_table: C.3
 - task: metaworld/assembly
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stage_1_done
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -441,8 +460,7 @@ table:
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: success_rate
   reach: converged
@@ -457,15 +475,27 @@ table:
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
   metric: stages_completed
   in_table: C.3
 - task: metaworld/hammer
   algo: sac
-  variant:
-    task.method: psl
+  variant: task.method=psl,task.obs=local_state
   label: PSL (SAC, local state)
+  metric: stage_1_done
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, 50 steps/stage)
+  metric: success_rate
+  reach: converged
+  x: episodes
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, 50 steps/stage)
   metric: stage_1_done
   in_table: C.3
