@@ -24,6 +24,9 @@ class QLearning(Algorithm):
         self.alpha, self.gamma = alpha, gamma
         self.eps, self.eps_decay, self.eps_min = eps_init, eps_decay, eps_min
         self.episodes = 0
+        # states with a non-zero row, kept per update (a scan of the whole table each step cost
+        # milliseconds on the assembly's 84k x 41 table; only the updated row can change)
+        self.visited = torch.zeros(n_states, dtype=torch.bool)
 
     def greedy(self, state: torch.Tensor) -> torch.Tensor:
         """argmax with ties broken uniformly: a zero table must not always pick action 0."""
@@ -48,18 +51,20 @@ class QLearning(Algorithm):
                          else float(self.q[s_next].max()))
             td_error = reward + self.gamma * bootstrap - float(self.q[s, a])
             self.q[s, a] += self.alpha * td_error
+            self.visited[s] = bool((self.q[s] != 0).any())
             self.updates += 1
         for _ in range(episodes_ended(batch)):
             self.episodes += 1
             self.eps = max(self.eps_min, self.eps * self.eps_decay)
         return {"td_error": abs(td_error), "epsilon": self.eps,
-                "q_visited": float((self.q != 0).any(dim=1).float().mean())}
+                "q_visited": float(self.visited.float().mean())}
 
     def state_dict(self):
         return {"q": self.q.clone(), "counters": (self.eps, self.episodes, self.updates)}
 
     def load_state_dict(self, state):
         self.q = state["q"].clone()
+        self.visited = (self.q != 0).any(dim=1)
         self.eps, self.episodes, self.updates = state["counters"]
 
 

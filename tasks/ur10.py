@@ -1,4 +1,5 @@
-"""UR10 reach and pick-and-place on the thesis's joint grid (ur10_space_assembly_thesis §4.2).
+"""UR10 reach, pick-and-place and the hexagon assembly on the thesis's joint grid
+(ur10_space_assembly_thesis §4.2, §4.6).
 
 The arm and its grid are `tasks.ur10_model`. An action sets one of the four moving joints to one
 of its grid angles (16 + 10 + 11 + 4 = 41 actions). Moves are executed kinematically (the thesis
@@ -8,6 +9,10 @@ did in the thesis. Every grid pose is evaluated when the task is built, so stepp
 lookup: the MDP is exactly the grid, and learners are not slowed by the simulator.
 `control: continuous` keeps the arm, targets and reward but moves all four joints by small
 continuous deltas, with MuJoCo kinematics and contacts at every step.
+
+An episode is a sequence of objectives, one a stage: the ball (reach), the ball then its goal
+(pick-and-place), or six balls each picked then placed at a hexagon's vertex (`hexagon`, §4.6.2's
+Fig. 4-17: a stage per pick and per place, twelve in all).
 
 Held-out evaluation (and training under `train_targets: eval_set`) cycles through a fixed target
 list: the `Task` base's evaluation cases, left unnamed (`TaskInfo.cases` stays empty), so the
@@ -20,20 +25,24 @@ import torch
 from torchrl.data import Bounded, Categorical
 
 from tasks import TaskConfigError, plain
-from tasks.base import Task, box, flag, vector
-from tasks.ur10_model import ArmModel, TargetSampler, grid_world
+from tasks.base import Task, box, default_info, flag, vector
+from tasks.ur10_model import ArmModel, TargetSampler, grid_world, hexagon_goals
 
 OBS_MODES = ("state",)
 TRAIN_TARGETS = ("sampled", "eval_set")
+# the assembly's trace (Fig. 4-17): the tool tip, the current objective and the stage
+TRACE_COLUMNS = ("ee_x", "ee_y", "ee_z", "goal_x", "goal_y", "stage")
 
 
 class UR10Task(Task):
-    """Reach (`stages=1`) or pick-and-place (`stages=2`) with the UR10.
+    """Reach (`stages=1`), pick-and-place (`stages=2`) or the hexagon assembly (`hexagon:` set,
+    `stages=12`) with the UR10.
 
     Observation: the 4 moving joint angles, tool-tip position, the current objective (ball, or goal
-    once the ball is attached) and its offset from the tool tip, and for pick-and-place the
-    attached flag and the goal. Subclasses say how an action moves the arm (`place_arm`,
-    `move_arm`, `tool_tip`, `joint_angles`) and what else they report.
+    once the ball is attached) and its offset from the tool tip; with a place stage, the attached
+    flag and the current ball's goal; for the assembly, the fraction of balls placed. Subclasses
+    say how an action moves the arm (`place_arm`, `move_arm`, `tool_tip`, `joint_angles`) and what
+    else they report.
     """
 
     def __init__(self, cfg: dict, seed: int = 0, evaluation: bool = False):
@@ -41,6 +50,11 @@ class UR10Task(Task):
         self.sampler = TargetSampler(self.world, cfg)
         self.stages = int(cfg["stages"])
         self.metric = "steps_to_target" if self.stages == 1 else "steps_to_complete"
+        self.assembly = bool(cfg.get("hexagon"))
+        if self.assembly:   # the ideal vertices, and where the grid can place the balls
+            self.vertices, self.hexagon = hexagon_goals(self.sampler, cfg["geometry"]["table"],
+                                                        cfg["hexagon"])
+            self.ball_separation = float(cfg["hexagon"]["ball_separation"])
         self.goal_separation = float(cfg["goal_separation"])
         rew = cfg["reward"]
         self.catch_radius, self.far = float(rew["catch_radius"]), float(rew["far_distance"])
@@ -57,7 +71,8 @@ class UR10Task(Task):
         if evaluation or cfg["train_targets"] == "eval_set":
             held_out = self.draw_targets(np.random.default_rng(int(cfg["eval_seed"])),
                                          int(cfg["n_eval_targets"]))
-        super().__init__(cfg, seed, horizon=int(cfg["max_episode_steps"]), cases=held_out)
+        super().__init__(cfg, seed, horizon=int(cfg["max_episode_steps"]), cases=held_out,
+                         trace_columns=TRACE_COLUMNS if self.assembly else ())
 
     # ------------------------------------------------------------- what subclasses provide
     def place_arm(self) -> None:
@@ -76,44 +91,68 @@ class UR10Task(Task):
 
     # ------------------------------------------------------------------------------- outputs
     def outputs(self) -> dict:
-        obs_dim = 4 + 3 + 3 + 3 + (4 if self.stages == 2 else 0)
+        obs_dim = 4 + 3 + 3 + 3 + (4 if self.stages > 1 else 0) + (1 if self.assembly else 0)
+        assembly = {"balls_placed": vector(), "steps_per_ball": vector(),
+                    "shape_error": vector()} if self.assembly else {}
         return {"observation": vector(obs_dim), "collision": flag(), "ee_distance": vector(),
                 "stages_done": Bounded(0, self.stages, shape=(1,), dtype=torch.int64),
-                self.metric: vector()}
+                self.metric: vector(), **assembly}
 
     def observe(self) -> dict:
         ep = self.ep
         ee, objective = self.tool_tip(), self.objective()
         parts = [self.joint_angles(), ee, objective, objective - ee]
-        if self.stages == 2:
-            parts += [[float(ep.stage > 0)], ep.goal]
+        ball = min(ep.stage // 2, self.stages // 2 - 1)   # the ball being picked or placed
+        if self.stages > 1:
+            parts += [[float(ep.stage > 2 * ball)], ep.objectives[2 * ball + 1]]
+        if self.assembly:
+            parts += [[len(ep.placed) / 6]]
         # The metric: actions used, or the cap when the episode ran out (the thesis's Fig. 4-13).
-        return {"observation": np.concatenate(parts), "collision": ep.collision,
-                "ee_distance": 0.0 if ep.success else self.distance(),
-                "stages_done": min(ep.stage, self.stages),
-                self.metric: float(min(ep.t, self.horizon))}
+        values = {"observation": np.concatenate(parts), "collision": ep.collision,
+                  "ee_distance": 0.0 if ep.success else self.distance(),
+                  "stages_done": min(ep.stage, self.stages),
+                  self.metric: float(min(ep.t, self.horizon))}
+        if self.assembly:
+            placed = len(ep.placed)
+            # steps per ball: the actions up to the last release over the balls released (the
+            # cap when none was); shape error: how far the released balls lie from the true
+            # vertices, the largest (0 until one is placed)
+            values.update(balls_placed=float(placed),
+                          steps_per_ball=ep.last_place_t / placed if placed else
+                          float(self.horizon),
+                          shape_error=max((float(np.linalg.norm(p - v)) for p, v in
+                                           zip(ep.placed, self.vertices)), default=0.0))
+        return values
+
+    def trace(self) -> np.ndarray:
+        return np.array([*self.tool_tip(), *self.objective()[:2], self.ep.stage])
 
     # ------------------------------------------------------------------------------ dynamics
     def draw_targets(self, rng: np.random.Generator, n: int) -> list:
-        """`n` episodes' (ball, goal) pairs; the goal is None for reach."""
+        """`n` episodes' objectives, one row a stage: the ball; the ball and its goal; or six
+        balls, each followed by its hexagon goal."""
+        if self.assembly:
+            return [np.stack([p for ball, goal in zip(self.sampler.sample(
+                rng, 6, separation=self.ball_separation, apart_from=self.hexagon), self.hexagon)
+                for p in (ball, goal)]) for _ in range(n)]
         balls = self.sampler.sample(rng, n)
         if self.stages == 1:
-            return [(ball, None) for ball in balls]
+            return [ball[None] for ball in balls]
         goals = self.sampler.sample(rng, n, min_separation_from=balls,
                                     separation=self.goal_separation)
-        return list(zip(balls, goals))
+        return [np.stack(pair) for pair in zip(balls, goals)]
 
     def objective(self) -> np.ndarray:
-        ep = self.ep
-        return ep.ball if ep.stage == 0 or self.stages == 1 else ep.goal
+        return self.ep.objectives[min(self.ep.stage, self.stages - 1)]
 
     def distance(self) -> float:
         return float(np.linalg.norm(self.tool_tip() - self.objective()))
 
     def begin(self, targets) -> None:
         ep = self.ep
-        ep.ball, ep.goal = targets if targets is not None else self.draw_targets(self.rng, 1)[0]
+        ep.objectives = targets if targets is not None else self.draw_targets(self.rng, 1)[0]
         ep.stage, ep.collision = 0, False
+        ep.placed, ep.last_place_t = [], 0   # released balls' positions (the tool tip), when
         self.place_arm()
         ep.last_distance = self.distance()
 
@@ -123,6 +162,9 @@ class UR10Task(Task):
         distance = self.distance()
         reward = self.reward_at(distance)
         if distance < self.catch_radius:
+            if ep.stage % 2:                   # a release: the ball stays where the magnet was
+                ep.placed.append(self.tool_tip().copy())
+                ep.last_place_t = ep.t + 1
             ep.stage += 1                      # attach the ball / release it at the goal
         ep.last_distance = self.distance()     # to the next objective once a stage is done
         return reward
@@ -141,7 +183,7 @@ class UR10Task(Task):
         progress = (self.ep.last_distance - distance) / self.catch_radius * 0.1 - 0.1 \
             if self.shaping == "progress" else 0.0
         if distance < self.catch_radius:
-            return self.stage_rewards[self.ep.stage] + progress
+            return self.stage_rewards[self.ep.stage % 2] + progress
         far = self.far_penalty if distance > self.far else 0.0
         if self.shaping == "inverse_distance":   # eq. (4-1) as printed
             return far if far else 1.0 / distance
@@ -190,14 +232,8 @@ class UR10GridTask(UR10Task):
         return self.world.angles(self.ep.pose)
 
     def optimal_steps(self) -> float:
-        ep, world = self.ep, self.world
-        catch = world.catch_states(ep.ball, self.catch_radius)
-        if self.stages == 1:
-            return float(world.steps_to_set(catch)[ep.pose])
-        # Pick then place: the best catching pose c minimises steps(start -> c) + steps(c -> goal).
-        to_goal = world.steps_to_set(world.catch_states(ep.goal, self.catch_radius))
-        from_start = world.steps_to_set(np.eye(1, world.n_states, ep.pose, dtype=bool)[0])
-        return float(np.min(np.where(catch, from_start + to_goal, np.inf)))
+        return self.world.steps_through(self.ep.pose, [
+            self.world.catch_states(point, self.catch_radius) for point in self.ep.objectives])
 
 
 class UR10ContinuousTask(UR10Task):
@@ -248,6 +284,17 @@ def check(cfg) -> None:
     if cfg["train_targets"] not in TRAIN_TARGETS:
         raise TaskConfigError(f"task ur10/{cfg['name']} has no train_targets "
                               f"{cfg['train_targets']!r}; valid: {', '.join(TRAIN_TARGETS)}")
+    if cfg.get("hexagon") and int(cfg["stages"]) != 12:
+        raise TaskConfigError(f"task ur10/{cfg['name']}: a hexagon assembly has 12 stages (a "
+                              f"pick and a place for each of six balls), not {cfg['stages']}")
+    if not cfg.get("hexagon") and int(cfg["stages"]) not in (1, 2):
+        raise TaskConfigError(f"task ur10/{cfg['name']} has stages {cfg['stages']}; valid: 1 "
+                              "(reach), 2 (pick-and-place), 12 with `hexagon:` (the assembly)")
+
+
+def info(cfg: dict):
+    return default_info(cfg, OBS_MODES,
+                        trace_columns=TRACE_COLUMNS if cfg.get("hexagon") else ())
 
 
 def make(cfg, seed: int, evaluation: bool = False) -> UR10Task:

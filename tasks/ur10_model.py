@@ -166,6 +166,34 @@ class GridWorld:
             dist[frontier] = step
         return dist.reshape(-1)
 
+    def _one_move(self, cost: np.ndarray) -> np.ndarray:
+        """Fewest actions to each pose when the poses cost `cost` now, after one more action (a
+        move sets one joint to any of its values, its own included: the poses that agree with a
+        source on all joints but one)."""
+        best = np.full(self.shape, np.inf)
+        for axis in range(len(self.shape)):
+            best = np.minimum(best, cost.min(axis=axis, keepdims=True))
+        return np.where(self.collides.reshape(self.shape), np.inf, best + 1)
+
+    def steps_through(self, start: int, catch_masks: list[np.ndarray]) -> float:
+        """Fewest actions from pose `start` that end a move inside each mask in turn (inf: none):
+        the optimum of a reach (one mask), a pick-and-place (two) or an assembly (two a ball).
+
+        A stage ends on the move that enters its mask, so each stage takes at least one action;
+        the cost of every pose after each stage is relaxed one action at a time (BFS with the
+        previous stage's costs as its sources)."""
+        cost = np.full(self.shape, np.inf)
+        cost[np.unravel_index(start, self.shape)] = 0.0
+        for mask in catch_masks:
+            cost = self._one_move(cost)
+            while True:
+                relaxed = np.minimum(cost, self._one_move(cost))
+                if np.array_equal(relaxed, cost):
+                    break
+                cost = relaxed
+            cost = np.where(mask.reshape(self.shape), cost, np.inf)
+        return float(cost.min())
+
 
 class ArmModel:
     """The MuJoCo scene: set the four moving joints, read the tool tip, test arm-table contact."""
@@ -249,7 +277,12 @@ class TargetSampler:
         if not len(self.catching_ee):
             raise ValueError("no collision-free grid pose reaches the table top's ball height")
 
-    def sample(self, rng: np.random.Generator, n: int, min_separation_from=None, separation=0.0):
+    def sample(self, rng: np.random.Generator, n: int, min_separation_from=None, separation=0.0,
+               apart_from=None):
+        """`n` catchable ball positions. With `min_separation_from`, the i-th is at least
+        `separation` from its i-th point (a pick-and-place's goal from its ball); with
+        `apart_from`, every one is that far from all those points and from each other (an
+        assembly's balls, from the vertices and from one another)."""
         # Rejection sampling: candidates are uniform on the region; only catchable ones are kept.
         free_ee = self.catching_ee
         found = []
@@ -261,7 +294,34 @@ class TargetSampler:
                 if min_separation_from is not None and \
                         np.linalg.norm(point - min_separation_from[len(found)]) < separation:
                     continue
+                if apart_from is not None and np.min(np.linalg.norm(
+                        np.vstack([apart_from, *found]) - point, axis=1)) < separation:
+                    continue
                 found.append(point)
                 if len(found) == n:
                     break
         return np.array(found)
+
+
+def hexagon_goals(sampler: TargetSampler, table: dict, layout: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The six vertices of the configured hexagon (`center` [m], `circumradius` [m],
+    `rotation_deg`) at the ball's height, and the goals the grid can actually place a ball at:
+    each vertex moved to the nearest catching tool tip over the table. The thesis's grid has only
+    a few dozen such tips, so no hexagon has all six vertices within the catch radius of one
+    (conf/task/ur10/hexagon.yaml gives the best placement found); the task reports how far the
+    placed balls end from the true vertices (`shape_error`)."""
+    angles = np.deg2rad(float(layout["rotation_deg"])) + np.arange(6) * np.pi / 3
+    center, radius = np.asarray(layout["center"], dtype=np.float64), float(layout["circumradius"])
+    xy = center + radius * np.column_stack([np.cos(angles), np.sin(angles)])
+    vertices = np.column_stack([xy, np.full(6, sampler.height)])
+    tips = sampler.catching_ee
+    on_table = ((tips[:, 0] > table["x"][0]) & (tips[:, 0] < table["x"][1])
+                & (tips[:, 1] > table["y"][0]) & (tips[:, 1] < table["y"][1]))
+    tips = tips[on_table]
+    nearest = np.argmin(np.linalg.norm(vertices[:, None, :2] - tips[None, :, :2], axis=-1), axis=1)
+    if len(set(nearest.tolist())) < 6:
+        raise ValueError(f"hexagon {layout}: two vertices share the nearest catching tool tip; "
+                         "make it larger or move it")
+    goals = tips[nearest].copy()
+    goals[:, 2] = sampler.height
+    return vertices, goals
