@@ -34,8 +34,9 @@ class Figure:
 UR10 = "UR10 space-assembly thesis"
 WBM = "Whole-body manipulation thesis (KELO + FR3)"
 PSL = "Plan-Seq-Learn appendix"
-UR10_CURVES = "Curves are evaluations (IQM over 5 seeds, 95% CI band) against env steps, not " \
-              "the thesis's single training run against episodes."
+UR10_CURVES = "Curves are evaluations (IQM over 5 seeds, 95% CI band) against env steps and, " \
+              "below, against training episodes (the thesis's axis), not the thesis's single " \
+              "training run."
 FIGURES = (
     Figure(UR10, "Fig. 4-6", "Workspace map of the UR",
            "the tip positions the §4.2.1 joint grid reaches over the table",
@@ -83,7 +84,13 @@ FIGURES = (
            UR10_TAB4_5),
     Figure(UR10, "Fig. 4-17", "Assembly of hexagons with the magnetic balls",
            "six balls placed one by one at a hexagon's vertices",
-           missing="no task yet: `ur10/hexagon` is issue 18"),
+           ("ur10_hexagon/ur10_hexagon_assembly.png", "ur10_hexagon/ur10_hexagon_curves.png"),
+           "`ur10/hexagon` on the thesis's grid: the final evaluation's tool path per algorithm "
+           "(lowest seed) over the true hexagon and the goals the grid can release a ball at "
+           "(the nearest catching tip, up to 4.4 cm off a vertex); balls placed against env "
+           "steps and episodes, 5 seeds. The thesis's figure is a photograph-like render of one "
+           "assembly and gives no number.",
+           "python -m bench.reproduce experiment=ur10_hexagon hydra/launcher=local"),
     Figure(WBM, "Fig. 7a", "Navigation, passive wheel control",
            "training return of PPO-linear, PPO-tanh and SAC-tanh (5 runs, 95% CI)",
            ("wbm_tab4_5/kelo_navigation_curves.png",),

@@ -2,8 +2,8 @@
 
 Regenerates every figure from run records: for each experiment and task, learning curves of its
 final metric and success rate, one per config (IQM over seeds with 95% bootstrap bands; x = env
-steps, and for PSL runs also trials, i.e. training episodes), and for each experiment with a paper
-table, ours-vs-paper bars.
+steps, and where the paper counts episodes, PSL's trials and the UR10 thesis's episodes, also
+training episodes), and for each experiment with a paper table, ours-vs-paper bars.
 """
 from __future__ import annotations
 
@@ -70,7 +70,8 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     """One figure per experiment x task: a curve per config (algo and variant), IQM over seeds
     with its 95% band, of the final metric and success rate against env steps; PSL runs (their
     records have `stages_completed`) get a second row against training episodes, the "trials"
-    of PSL's figures, where its learner steps are the env steps."""
+    of PSL's figures, where its learner steps are the env steps; UR10 runs too (the thesis
+    counts episodes)."""
     written = []
     # Interrupted runs (to be resumed) are curves too, up to where they stopped.
     drawn = runs[runs.status.isin(["completed", "interrupted"])]
@@ -88,7 +89,8 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
             metrics[1:] = ["return_mean"]
         # With action repeat, x is frames: the unit the DrQ-v2 curves (and DMC papers) use.
         xs = ["frames" if (first_eval.frames != first_eval.env_steps).any() else "env_steps"]
-        if any("stages_completed" in t.columns for _, t in readable):
+        psl = any("stages_completed" in t.columns for _, t in readable)
+        if psl or task.startswith("ur10/"):   # PSL counts trials, the UR10 thesis episodes
             xs.append("episodes")
         labels = curve_labels(experiment)
         fig = Figure(figsize=(5.5 * len(metrics), 4 * len(xs)))
@@ -113,9 +115,10 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
                 if metric == "return_mean" and task.startswith("dmc/") \
                         and "drqv2" in set(group.algo):
                     _official_drqv2(ax, task.split("/", 1)[1], up_to=first_eval.frames.max())
-                ax.set_xlabel({"episodes": "trials (training episodes)",
+                ax.set_xlabel({"episodes": "trials (training episodes)" if psl
+                               else "training episodes",
                                "env_steps": "env steps (PSL: learner steps)"
-                               if len(xs) > 1 else "env steps"}.get(x, x.replace("_", " ")))
+                               if psl else "env steps"}.get(x, x.replace("_", " ")))
                 ax.set_ylabel(f"{metric} (IQM, 95% CI)")
                 ax.grid(alpha=0.3)
                 ax.legend(fontsize=8)
@@ -217,6 +220,8 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     written = []
     traced = runs[[(Path(d) / TRAJECTORIES).exists() for d in runs.run_dir]] if len(runs) else runs
     for (experiment, task), group in traced.groupby(["experiment", "task"]):
+        if task.startswith("ur10/"):
+            continue   # an arm on a fixed base: `assembly_plots`
         algos = sorted(group.algo.unique())
         fig = Figure(figsize=(5 * len(algos), 4.6))
         axes = fig.subplots(1, len(algos), squeeze=False)
@@ -253,6 +258,47 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     return written
 
 
+def assembly_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
+    """UR10 Fig. 4-17: the hexagon assembly seen from above, one panel per algorithm (its lowest
+    seed's final evaluation): the true hexagon, the goals the grid can release a ball at, the
+    balls where they start, and the tool tip's path coloured by the ball it is busy with."""
+    from tasks.ur10 import make
+    written = []
+    traced = runs[[(Path(d) / TRAJECTORIES).exists() for d in runs.run_dir]] if len(runs) else runs
+    for (experiment, task), group in traced[traced.task == "ur10/hexagon"].groupby(
+            ["experiment", "task"]):
+        algos = sorted(group.algo.unique())
+        fig = Figure(figsize=(4.6 * len(algos), 4.8))
+        axes = fig.subplots(1, len(algos), squeeze=False)
+        for ax, algo in zip(axes[0], algos):
+            run = group[group.algo == algo].sort_values("seed").iloc[0]
+            # the seed's layout, as its evaluation drew it
+            env = make(compose_config(f"task={task}", f"seed={run.seed}").task, run.seed,
+                       evaluation=True)
+            ring = np.vstack([env.vertices, env.vertices[:1]])
+            ax.plot(ring[:, 0], ring[:, 1], color="0.4", linestyle="--", label="hexagon")
+            ax.scatter(env.hexagon[:, 0], env.hexagon[:, 1], marker="s", s=40, facecolor="none",
+                       edgecolor="tab:green", label="goals (nearest catching tip)")
+            balls = env.cases[0][0::2]
+            ax.scatter(balls[:, 0], balls[:, 1], color=[f"C{i}" for i in range(6)], s=30,
+                       label="balls (start; a colour a ball)")
+            path = read_table(Path(run.run_dir) / TRAJECTORIES)
+            if path is not None and len(path):
+                for ball, leg in path.groupby(path.stage // 2):
+                    ax.plot(leg.ee_x, leg.ee_y, linewidth=1, color=f"C{int(ball) % 10}")
+                placed = int(path.stage.max()) // 2
+                ax.set_title(f"{algo} (seed {run.seed}): {placed} of 6 placed", fontsize=9)
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+            ax.set_aspect("equal", adjustable="datalim")
+            ax.grid(alpha=0.3)
+        axes[0, 0].legend(fontsize=7, loc="lower left")
+        fig.suptitle(f"{experiment}: {task}, final evaluation (tool tip, top view)", fontsize=9)
+        fig.tight_layout()
+        written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_assembly.png"))
+    return written
+
+
 def main(argv=None) -> int:
     parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("--records", type=Path, default=PROJECT_ROOT / "results" / "records")
@@ -264,7 +310,8 @@ def main(argv=None) -> int:
         return 2
     parser.writable(args.out, "--out")
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
-               + trajectory_plots(runs, args.out) + workspace_map(args.out))
+               + trajectory_plots(runs, args.out) + assembly_plots(runs, args.out)
+               + workspace_map(args.out))
     for path in written:
         print(f"wrote {path}")
     print(f"plots: {len(written)} figures, indexed in {write_gallery(args.out)}; "

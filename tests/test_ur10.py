@@ -10,6 +10,7 @@ from tests.conftest import compose_cfg
 
 REACH = compose_cfg("task=ur10/reach").task
 PICK = compose_cfg("task=ur10/pick_place").task
+HEXAGON = compose_cfg("task=ur10/hexagon").task
 
 
 def test_mujoco_model_matches_the_dh_table():
@@ -36,18 +37,19 @@ def test_grid_is_the_thesis_grid():
 
 
 def test_specs_and_seeded_resets():
-    for cfg in (REACH, PICK):
+    for cfg in (REACH, PICK, HEXAGON):
         check_env_specs(make(cfg, 0))
         a, b = make(cfg, 7).reset(), make(cfg, 7).reset()
         assert torch.equal(a["observation"], b["observation"])
-        assert not torch.equal(make(cfg, 8).reset()["observation"], a["observation"])
+        if cfg.train_targets == "sampled":   # a fixed layout comes from `eval_seed`
+            assert not torch.equal(make(cfg, 8).reset()["observation"], a["observation"])
 
 
 def test_targets_lie_on_the_table_and_are_catchable():
     env = make(REACH, 3)
     for _ in range(10):
         env.reset()
-        ball = env.ep.ball
+        ball = env.ep.objectives[0]
         assert ball[2] == pytest.approx(REACH.geometry.table.top + REACH.geometry.ball_radius)
         assert env.world.catch_states(ball, REACH.reward.catch_radius).any()
 
@@ -96,6 +98,56 @@ def test_success_is_reachable_in_the_optimal_number_of_steps(cfg):
         assert nxt[metric].item() == nxt["optimal_steps"].item() <= env.horizon
 
 
+def test_the_optimum_through_stages_is_the_old_pick_and_place_formula():
+    """`steps_through` against the two-BFS formula it replaced: the best catching pose c
+    minimises steps(start -> c) + steps(c -> goal)."""
+    env = make(PICK, 0)
+    world = env.world
+    for _ in range(5):
+        env.reset()
+        ball, goal = env.ep.objectives
+        catch = world.catch_states(ball, env.catch_radius)
+        to_goal = world.steps_to_set(world.catch_states(goal, env.catch_radius))
+        from_start = world.steps_to_set(np.eye(1, world.n_states, env.ep.pose, dtype=bool)[0])
+        assert env.ep.optimal == np.min(np.where(catch, from_start + to_goal, np.inf))
+
+
+def test_hexagon_assembly_places_six_balls_one_by_one():
+    env = make(HEXAGON, 3, evaluation=True)
+    assert env.stages == 12 and env.action_spec.space.n == 41
+    # every goal is where the grid can release a ball, and a catch radius off the true vertex
+    # at most by the configured placement's 4.4 cm (conf/task/ur10/hexagon.yaml)
+    for goal in env.hexagon:
+        assert env.world.catch_states(goal, env.catch_radius).any()
+    snap = np.linalg.norm(env.hexagon - env.vertices, axis=1)
+    assert snap.max() == pytest.approx(0.0436, abs=5e-4)
+    td = env.reset()
+    balls = env.ep.objectives[0::2]
+    assert np.min(np.linalg.norm(balls[:, None] - env.hexagon[None], axis=-1)) >= 0.08
+    placed = []
+    for _ in range(env.horizon):   # the per-stage BFS controller, watching each release
+        before = env.ep.stage
+        target = env.world.catch_states(env.objective(), env.catch_radius)
+        dist = env.world.steps_to_set(target)
+        td["action"] = torch.tensor(min(range(env.world.n_actions),
+                                        key=lambda a: dist[env.world.move(env.ep.pose, a)[0]]))
+        td = env.step(td)
+        nxt = td["next"]
+        if env.ep.stage > before and before % 2:
+            placed.append(nxt["balls_placed"].item())
+        if nxt["done"]:
+            break
+        td = nxt.clone()
+    assert placed == [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+    assert nxt["success"].item() and nxt["stages_done"].item() == 12
+    steps = nxt["steps_to_complete"].item()
+    assert env.ep.optimal <= steps < env.horizon
+    assert nxt["steps_per_ball"].item() == pytest.approx(steps / 6)
+    assert abs(nxt["shape_error"].item() - snap.max()) < env.catch_radius
+    # the assembly's state index tells the twelve stages apart for a Q-table
+    assert env.observation_spec["state_index"].space.n == 12 * env.world.n_states
+
+
 def test_random_policy_does_not_succeed():
     env = make(REACH, 5)
     rollout = env.rollout(2000, break_when_any_done=False)
@@ -107,7 +159,7 @@ def test_random_policy_does_not_succeed():
 def test_reward_follows_eq_4_1():
     env = make(REACH, 0)
     env.reset()
-    catch = np.flatnonzero(env.world.catch_states(env.ep.ball, env.catch_radius))[0]
+    catch = np.flatnonzero(env.world.catch_states(env.ep.objectives[0], env.catch_radius))[0]
     env.ep.last_distance = 0.3
     env.ep.pose = catch
     d = env.distance()
