@@ -26,7 +26,7 @@ from torchrl.data import Bounded, Categorical
 
 from tasks import TaskConfigError, plain
 from tasks.base import Task, box, default_info, flag, vector
-from tasks.ur10_model import ArmModel, TargetSampler, grid_world, hexagon_goals
+from tasks.ur10_model import ArmModel, TargetSampler, grid_world, hexagon_edges, hexagon_goals
 
 OBS_MODES = ("state",)
 TRAIN_TARGETS = ("sampled", "eval_set")
@@ -51,9 +51,8 @@ class UR10Task(Task):
         self.stages = int(cfg["stages"])
         self.metric = "steps_to_target" if self.stages == 1 else "steps_to_complete"
         self.assembly = bool(cfg.get("hexagon"))
-        if self.assembly:   # the ideal vertices, and where the grid can place the balls
-            self.vertices, self.hexagon = hexagon_goals(self.sampler, cfg["geometry"]["table"],
-                                                        cfg["hexagon"])
+        if self.assembly:   # where the parts belong, and where the arm is to release them
+            self.vertices, self.hexagon = self.assembly_goals(cfg)
             self.ball_separation = float(cfg["hexagon"]["ball_separation"])
         self.goal_separation = float(cfg["goal_separation"])
         rew = cfg["reward"]
@@ -75,6 +74,26 @@ class UR10Task(Task):
                          trace_columns=TRACE_COLUMNS if self.assembly else ())
 
     # ------------------------------------------------------------- what subclasses provide
+    n_joints = 4                      # joints in the observation
+    orientation_dim = 0               # observation entries from `orientation_parts`
+    placed_metric = "balls_placed"
+
+    def assembly_goals(self, cfg) -> tuple[np.ndarray, np.ndarray]:
+        """The assembly's true part positions and the release points the arm aims at: the
+        hexagon's vertices, and the nearest points the grid can release a ball at."""
+        return hexagon_goals(self.sampler, cfg["geometry"]["table"], cfg["hexagon"])
+
+    def orientation_parts(self) -> list:
+        """Observation parts on the tool's orientation (none: the grid holds the wrist)."""
+        return []
+
+    def aligned(self) -> bool:
+        """Whether the tool may attach or release here, beyond being within the catch radius."""
+        return True
+
+    def alignment_reward(self) -> float:
+        return 0.0
+
     def place_arm(self) -> None:
         """Put the arm in its start pose (in `self.ep`)."""
         raise NotImplementedError
@@ -91,8 +110,9 @@ class UR10Task(Task):
 
     # ------------------------------------------------------------------------------- outputs
     def outputs(self) -> dict:
-        obs_dim = 4 + 3 + 3 + 3 + (4 if self.stages > 1 else 0) + (1 if self.assembly else 0)
-        assembly = {"balls_placed": vector(), "steps_per_ball": vector(),
+        obs_dim = (self.n_joints + 3 + 3 + 3 + (4 if self.stages > 1 else 0)
+                   + (1 if self.assembly else 0) + self.orientation_dim)
+        assembly = {self.placed_metric: vector(), "steps_per_ball": vector(),
                     "shape_error": vector()} if self.assembly else {}
         return {"observation": vector(obs_dim), "collision": flag(), "ee_distance": vector(),
                 "stages_done": Bounded(0, self.stages, shape=(1,), dtype=torch.int64),
@@ -107,6 +127,7 @@ class UR10Task(Task):
             parts += [[float(ep.stage > 2 * ball)], ep.objectives[2 * ball + 1]]
         if self.assembly:
             parts += [[len(ep.placed) / 6]]
+        parts += self.orientation_parts()
         # The metric: actions used, or the cap when the episode ran out (the thesis's Fig. 4-13).
         values = {"observation": np.concatenate(parts), "collision": ep.collision,
                   "ee_distance": 0.0 if ep.success else self.distance(),
@@ -117,11 +138,11 @@ class UR10Task(Task):
             # steps per ball: the actions up to the last release over the balls released (the
             # cap when none was); shape error: how far the released balls lie from the true
             # vertices, the largest (0 until one is placed)
-            values.update(balls_placed=float(placed),
-                          steps_per_ball=ep.last_place_t / placed if placed else
-                          float(self.horizon),
-                          shape_error=max((float(np.linalg.norm(p - v)) for p, v in
-                                           zip(ep.placed, self.vertices)), default=0.0))
+            values.update({self.placed_metric: float(placed),
+                           "steps_per_ball": ep.last_place_t / placed if placed else
+                           float(self.horizon),
+                           "shape_error": max((float(np.linalg.norm(p - v)) for p, v in
+                                               zip(ep.placed, self.vertices)), default=0.0)})
         return values
 
     def trace(self) -> np.ndarray:
@@ -160,14 +181,19 @@ class UR10Task(Task):
         ep = self.ep
         ep.collision = self.move_arm(action)
         distance = self.distance()
-        reward = self.reward_at(distance)
-        if distance < self.catch_radius:
-            if ep.stage % 2:                   # a release: the ball stays where the magnet was
-                ep.placed.append(self.tool_tip().copy())
-                ep.last_place_t = ep.t + 1
-            ep.stage += 1                      # attach the ball / release it at the goal
+        reward = self.reward_at(distance) + self.alignment_reward()
+        if distance < self.catch_radius and self.aligned():
+            self.finish_stage()
         ep.last_distance = self.distance()     # to the next objective once a stage is done
         return reward
+
+    def finish_stage(self) -> None:
+        """Attach the ball, or release it at its goal: it stays where the magnet was."""
+        ep = self.ep
+        if ep.stage % 2:
+            ep.placed.append(self.tool_tip().copy())
+            ep.last_place_t = ep.t + 1
+        ep.stage += 1
 
     def status(self) -> tuple[bool, bool]:
         done = self.ep.stage >= self.stages
@@ -274,6 +300,103 @@ class UR10ContinuousTask(UR10Task):
         return self.ep.q
 
 
+def heading_gap(a: float, b: float) -> float:
+    """|a - b| for the headings of a symmetric bar (modulo pi), in [0, pi/2]."""
+    return float(abs((a - b + np.pi / 2) % np.pi - np.pi / 2))
+
+
+class UR10BarsTask(UR10ContinuousTask):
+    """`ur10/hexagon_bars`, beyond the thesis (§4.6.2: "the bars couldn't be added because the
+    orientation has to be taken into account"): six bars lie on the table at random headings;
+    each is picked up by its middle and laid along one edge of the hexagon, its middle on the
+    edge's midpoint. All six joints move (the wrist joints free). A pick or a place needs the tool
+    tip within the catch radius, the magnet facing down within `tilt_tolerance_deg`, and the bar's
+    heading within `yaw_tolerance_deg` of the target's (modulo 180 degrees: a bar is symmetric).
+    A picked bar keeps the heading offset it was picked with, relative to the tool. The goals are
+    the true midpoints: continuous joints reach them, the grid's ball goals were only nearby.
+    Shaping adds the heading error closed, in tolerances x 0.1, to the distance progress."""
+    n_joints = 6
+    orientation_dim = 5   # the bar's heading and the target's (as sin/cos of twice the angle),
+    placed_metric = "bars_placed"   # and how far the magnet faces down
+
+    def __init__(self, cfg: dict, seed: int = 0, evaluation: bool = False):
+        bars = cfg["bars"]
+        self.yaw_tolerance = np.deg2rad(float(bars["yaw_tolerance_deg"]))
+        self.min_down = np.cos(np.deg2rad(float(bars["tilt_tolerance_deg"])))
+        wrists = np.array(list(bars["wrist_range"].values()), dtype=np.float64)  # 1, 2, 3
+        self.held = np.array(list(cfg["held_joints"].values()), dtype=np.float64)
+        super().__init__(cfg, seed, evaluation)   # the grid (for the start pose) holds them
+        self.arm = ArmModel(cfg["geometry"], held=())
+        # wrist 1 beyond the grid's four angles: the magnet can then face down over the table
+        self.q_low = np.concatenate([self.q_low[:3], wrists[:, 0]])
+        self.q_high = np.concatenate([self.q_high[:3], wrists[:, 1]])
+
+    def assembly_goals(self, cfg):
+        middles, self.edge_headings = hexagon_edges(cfg["hexagon"], self.sampler.height)
+        return middles, middles
+
+    def action_space(self):
+        return box(-np.ones(6), np.ones(6))
+
+    # ------------------------------------------------------------------ targets and headings
+    def draw_targets(self, rng: np.random.Generator, n: int) -> list:
+        """Each stage's position and heading: a bar where it lies, then its edge."""
+        layouts = super().draw_targets(rng, n)
+        return [np.column_stack([positions, np.ravel(np.column_stack(
+            [rng.uniform(0.0, np.pi, 6), self.edge_headings]))]) for positions in layouts]
+
+    def begin(self, targets) -> None:
+        targets = targets if targets is not None else self.draw_targets(self.rng, 1)[0]
+        self.ep.headings, self.ep.offset = targets[:, 3], 0.0
+        super().begin(targets[:, :3])
+        self.ep.last_heading_gap = self.heading_gap()
+
+    def place_arm(self) -> None:
+        self.ep.q = np.concatenate([self.world.angles(self.start_index), self.held])
+        self.ep.ee, _ = self.arm.pose(self.ep.q)
+        self.ep.axes = self.arm.tool_axes()
+
+    def move_arm(self, action) -> bool:
+        blocked = super().move_arm(action)
+        self.arm.pose(self.ep.q)   # the kept pose's frame (a refused move left the arm there)
+        self.ep.axes = self.arm.tool_axes()
+        return blocked
+
+    def tool_heading(self) -> float:
+        x_axis = self.ep.axes[:, 0]
+        return float(np.arctan2(x_axis[1], x_axis[0]))
+
+    def bar_heading(self) -> float:
+        """The heading the bar has (carried) or would have (picked now)."""
+        return self.tool_heading() + (self.ep.offset if self.ep.stage % 2 else 0.0)
+
+    def heading_gap(self) -> float:
+        target = self.ep.headings[min(self.ep.stage, self.stages - 1)]
+        return heading_gap(self.bar_heading(), target)
+
+    # ------------------------------------------------------------------ the orientation hooks
+    def orientation_parts(self) -> list:
+        bar, target = self.bar_heading(), self.ep.headings[min(self.ep.stage, self.stages - 1)]
+        return [[np.sin(2 * bar), np.cos(2 * bar), np.sin(2 * target), np.cos(2 * target),
+                 -self.ep.axes[2, 2]]]
+
+    def aligned(self) -> bool:
+        return -self.ep.axes[2, 2] >= self.min_down and self.heading_gap() < self.yaw_tolerance
+
+    def alignment_reward(self) -> float:
+        gap = self.heading_gap()
+        reward = (self.ep.last_heading_gap - gap) / self.yaw_tolerance * 0.1
+        self.ep.last_heading_gap = gap
+        return reward
+
+    def finish_stage(self) -> None:
+        ep = self.ep
+        if ep.stage % 2 == 0:   # picked: the bar's heading relative to the tool's
+            ep.offset = ep.headings[ep.stage] - self.tool_heading()
+        super().finish_stage()
+        ep.last_heading_gap = self.heading_gap()
+
+
 CONTROLS = {"grid": UR10GridTask, "continuous": UR10ContinuousTask}
 
 
@@ -287,6 +410,9 @@ def check(cfg) -> None:
     if cfg.get("hexagon") and int(cfg["stages"]) != 12:
         raise TaskConfigError(f"task ur10/{cfg['name']}: a hexagon assembly has 12 stages (a "
                               f"pick and a place for each of six balls), not {cfg['stages']}")
+    if cfg.get("bars") and (cfg["control"] != "continuous" or not cfg.get("hexagon")):
+        raise TaskConfigError(f"task ur10/{cfg['name']}: bars need `control: continuous` (the "
+                              "wrist joints move) and a `hexagon:` to lay them on")
     if not cfg.get("hexagon") and int(cfg["stages"]) not in (1, 2):
         raise TaskConfigError(f"task ur10/{cfg['name']} has stages {cfg['stages']}; valid: 1 "
                               "(reach), 2 (pick-and-place), 12 with `hexagon:` (the assembly)")
@@ -299,4 +425,5 @@ def info(cfg: dict):
 
 def make(cfg, seed: int, evaluation: bool = False) -> UR10Task:
     cfg = plain(cfg)
-    return CONTROLS[cfg["control"]](cfg, seed=seed, evaluation=evaluation)
+    task = UR10BarsTask if cfg.get("bars") else CONTROLS[cfg["control"]]
+    return task(cfg, seed=seed, evaluation=evaluation)

@@ -221,6 +221,10 @@ class ArmModel:
         touches = bool((self._is_arm[pairs].any(1) & self._is_obstacle[pairs].any(1)).any())
         return self.data.site_xpos[self.ee_site].copy(), touches
 
+    def tool_axes(self) -> np.ndarray:
+        """The tool frame's axes (columns, world frame) at the last `pose`: z along the magnet."""
+        return self.data.site_xmat[self.ee_site].reshape(3, 3).copy()
+
 
 def _has_geom(model, name: str) -> bool:
     return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name) >= 0
@@ -303,7 +307,8 @@ class TargetSampler:
         return np.array(found)
 
 
-def hexagon_goals(sampler: TargetSampler, table: dict, layout: dict) -> tuple[np.ndarray, np.ndarray]:
+def hexagon_goals(sampler: TargetSampler, table: dict,
+                  layout: dict) -> tuple[np.ndarray, np.ndarray]:
     """The six vertices of the configured hexagon (`center` [m], `circumradius` [m],
     `rotation_deg`) at the ball's height, and the goals the grid can actually place a ball at:
     each vertex moved to the nearest catching tool tip over the table. The thesis's grid has only
@@ -325,3 +330,14 @@ def hexagon_goals(sampler: TargetSampler, table: dict, layout: dict) -> tuple[np
     goals = tips[nearest].copy()
     goals[:, 2] = sampler.height
     return vertices, goals
+
+
+def hexagon_edges(layout: dict, height: float) -> tuple[np.ndarray, np.ndarray]:
+    """The midpoints (at `height`) and headings [rad, modulo pi] of the configured hexagon's six
+    edges: where its bars lie and along which direction."""
+    angles = np.deg2rad(float(layout["rotation_deg"])) + np.arange(7) * np.pi / 3
+    center, radius = np.asarray(layout["center"], dtype=np.float64), float(layout["circumradius"])
+    corners = center + radius * np.column_stack([np.cos(angles), np.sin(angles)])
+    middles, along = (corners[:-1] + corners[1:]) / 2, corners[1:] - corners[:-1]
+    return (np.column_stack([middles, np.full(6, height)]),
+            np.mod(np.arctan2(along[:, 1], along[:, 0]), np.pi))

@@ -216,3 +216,63 @@ def test_continuous_control_moves_by_bounded_deltas_and_refuses_contact():
         refused |= out["collision"].item()
         assert not env.arm.pose(env.ep.q)[1]   # the arm never rests in contact
     assert refused
+
+
+BARS = compose_cfg("task=ur10/hexagon_bars").task
+
+
+def test_bar_headings_are_modulo_half_a_turn():
+    from tasks.ur10 import heading_gap
+    assert heading_gap(0.0, np.pi) == pytest.approx(0.0, abs=1e-12)
+    assert heading_gap(0.0, np.pi / 2) == pytest.approx(np.pi / 2)
+    assert heading_gap(np.deg2rad(170), np.deg2rad(10)) == pytest.approx(np.deg2rad(20))
+
+
+def test_hexagon_edges_are_the_sides_midpoints_and_directions():
+    from tasks.ur10_model import hexagon_edges
+    layout = dict(BARS.hexagon)
+    middles, headings = hexagon_edges(layout, 0.82)
+    center = np.asarray(layout["center"])
+    np.testing.assert_allclose(np.linalg.norm(middles[:, :2] - center, axis=1),
+                               layout["circumradius"] * np.cos(np.pi / 6))
+    radial = np.arctan2(*(middles[:, :2] - center).T[::-1])
+    np.testing.assert_allclose(np.cos(headings - radial), 0.0, atol=1e-12)   # along the side
+
+
+def _pose_over(env, point, heading):
+    """Joint angles that put the tip at `point` with the magnet down and the tool at `heading`
+    (least squares from a few starts; the test's own inverse kinematics)."""
+    from scipy.optimize import least_squares
+    rng = np.random.default_rng(0)
+    for _ in range(40):
+        def residual(q):
+            ee, _ = env.arm.pose(q)
+            axes = env.arm.tool_axes()
+            turn = np.arctan2(axes[1, 0], axes[0, 0]) - heading
+            return np.concatenate([(ee - point) / 0.01, [5 * (1 + axes[2, 2]),
+                                   np.arctan2(np.sin(turn), np.cos(turn))]])
+        q = least_squares(residual, rng.uniform(env.q_low, env.q_high),
+                          bounds=(env.q_low, env.q_high)).x
+        ee, touches = env.arm.pose(q)
+        if not touches and np.linalg.norm(ee - point) < 0.5 * env.catch_radius and \
+                -env.arm.tool_axes()[2, 2] > 0.95:
+            return q
+    raise AssertionError(f"no pose found over {point}")
+
+
+def test_a_bar_is_picked_only_at_its_heading_and_keeps_its_offset():
+    env = make(BARS, 1, evaluation=True)
+    assert env.action_spec.shape == (6,) and env.n_joints == 6
+    td = env.reset()
+    bar, heading = env.ep.objectives[0], env.ep.headings[0]
+    q_cross = _pose_over(env, bar, heading + np.pi / 2)   # right place, bar across the tool
+    q_along = _pose_over(env, bar, heading + np.pi)       # a bar is symmetric: same heading
+    for q, picked in ((q_cross, False), (q_along, True)):
+        env.ep.q = q
+        td["action"] = torch.zeros(6)   # stay: the pose is judged after the (null) move
+        nxt = env.step(td)["next"]
+        assert nxt["stages_done"].item() == int(picked)
+    assert env.ep.stage == 1
+    assert np.cos(env.ep.offset) == pytest.approx(-1.0, abs=0.02)   # picked half a turn round
+    # carried, the bar's heading is the tool's plus the offset it was picked with
+    assert env.bar_heading() == pytest.approx(env.tool_heading() + env.ep.offset)

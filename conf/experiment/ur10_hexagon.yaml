@@ -7,17 +7,17 @@
 # pick-and-place DQN (ur10_tab4_5), one ball's worth. Run it with
 #   python -m bench.reproduce experiment=ur10_hexagon hydra/launcher=local
 # (15 runs of 200k steps; on this 2-core machine ~1 h: DQN ~15 min a seed, Q-learning ~4 min).
+# A Q-table has no place in continuous control: the bars are SAC's alone.
 defaults:
   - override /budget: cpu
 
 name: ur10_hexagon
 
-hydra:
-  sweeper:
-    params:
-      task: ur10/hexagon
-      algo: random,qlearning,dqn
-      seed: 0,1,2,3,4
+# The bars, beyond the thesis: SAC on continuous control of all six joints, 3 seeds of 60k steps
+# (~20 min a seed on one core).
+sweeps:
+  - {task: ur10/hexagon, algo: "random,qlearning,dqn", seed: "0,1,2,3,4"}
+  - {task: ur10/hexagon_bars, algo: sac, seed: "0,1,2"}
 
 table:
   - {task: ur10/hexagon, algo: random, metric: balls_placed}
@@ -33,3 +33,7 @@ table:
      note: "m, placed balls to the true vertices; the grid cannot place a ball nearer than 4.4 cm to some vertex"}
   - {experiment: ur10_tab4_5, task: ur10/pick_place_fixed, algo: dqn, label: "DQN, one ball (pick_place_fixed)",
      metric: steps_to_complete}
+  - {task: ur10/hexagon_bars, algo: sac, label: "SAC, bars (6 joints, heading within 10 deg)",
+     metric: bars_placed}
+  - {task: ur10/hexagon_bars, algo: sac, label: "SAC, bars (6 joints, heading within 10 deg)",
+     metric: stages_done, note: "picks and places: a pick is a stage"}
