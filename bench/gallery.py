@@ -66,7 +66,11 @@ FIGURES = (
            UR10_TAB4_5),
     Figure(UR10, "Fig. 4-12", "Tip pose",
            "the tip's positions in episodes 0, 100 and 200 of DQN's training",
-           missing="not drawn yet: UR10 runs record no tip paths (issue 18)"),
+           ("ur10_tab4_5/ur10_reach_fixed_tip_paths.png",),
+           "DQN on the thesis's protocol (`ur10/reach_fixed`, lowest seed): the greedy policy's "
+           "evaluation episode nearest training episodes 0, 100 and 200, where the thesis drew "
+           "its exploring training episodes.",
+           UR10_TAB4_5),
     Figure(UR10, "Fig. 4-13", "Comparison after training",
            "steps to the target of the trained DQN vs an untrained robot over 100 episodes (~3 vs "
            "> 30)",
@@ -75,7 +79,10 @@ FIGURES = (
            UR10_TAB4_5),
     Figure(UR10, "Fig. 4-14", "Steps to reach the target",
            "renders of the arm at each of the three joint moves of the optimal path",
-           missing="not drawn yet: the suite renders no UR10 frames (issue 18)"),
+           ("ur10/optimal_path.png",),
+           "Our MuJoCo model of the arm along the grid's fewest-actions path (BFS) to the thesis "
+           "protocol's target of seed 0: four moves there, where the thesis's target took three.",
+           "none (drawn from conf/task/ur10/reach_fixed.yaml)"),
     Figure(UR10, "Fig. 4-16", "Evaluation of the agent for pick and place",
            "DQN's steps per episode and accuracy over 500 pick-and-place episodes",
            ("ur10_tab4_5/ur10_pick_place_fixed_curves.png",

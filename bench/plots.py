@@ -160,6 +160,46 @@ def workspace_map(out_dir: Path) -> list[Path]:
     return [_save(fig, out_dir / "ur10" / "workspace_map.png")]
 
 
+def optimal_path_renders(out_dir: Path) -> list[Path]:
+    """UR10 Fig. 4-14: the arm at each move of the fewest-actions path to the thesis protocol's
+    target (`ur10/reach_fixed`, seed 0), rendered from our MuJoCo model. From the config and the
+    grid's BFS, no records: it is what a policy that scores the optimum does."""
+    import mujoco
+
+    from tasks.render import open_renderer
+    from tasks.ur10 import make
+    from tasks.ur10_model import JOINT_NAMES, ArmModel
+    env = make(compose_config("task=ur10/reach_fixed").task, 0, evaluation=True)
+    env.reset()
+    world, ball = env.world, env.objective()
+    path = world.shortest_path(env.ep.pose, world.catch_states(ball, env.catch_radius))
+    arm = ArmModel(env.cfg["geometry"], tuple(env.cfg["held_joints"].values()))
+    arm.data.mocap_pos[arm.model.body("target_ball").mocapid[0]] = ball
+    renderer = open_renderer(arm.model, 320)
+    camera = mujoco.MjvCamera()
+    camera.lookat[:], camera.distance, camera.azimuth, camera.elevation = \
+        (-0.6, 0.0, 0.9), 2.6, 150.0, -25.0
+    poses = [(None, env.ep.pose)] + path
+    fig = Figure(figsize=(3.2 * len(poses), 3.6))
+    axes = fig.subplots(1, len(poses), squeeze=False)[0]
+    for k, (ax, (action, pose)) in enumerate(zip(axes, poses)):
+        arm.pose(world.angles(pose))
+        renderer.update_scene(arm.data, camera)
+        ax.imshow(renderer.render())
+        ax.set_axis_off()
+        if action is None:
+            ax.set_title("start", fontsize=9)
+        else:
+            joint = int(np.searchsorted(np.cumsum(world.shape), action, side="right"))
+            ax.set_title(f"move {k}: {JOINT_NAMES[joint]} to {world.angles(pose)[joint]:.2f} rad",
+                         fontsize=9)
+    renderer.close()
+    fig.suptitle(f"ur10/reach_fixed (seed 0): the optimal path, {len(path)} moves "
+                 "(BFS on the grid); the red ball is the target", fontsize=9)
+    fig.tight_layout()
+    return [_save(fig, out_dir / "ur10" / "optimal_path.png")]
+
+
 def _official_drqv2(ax, dmc_task: str, up_to: int) -> None:
     """The official DrQ-v2 seeds of this task: their mean and min-max band, in frames."""
     curve = official_curve(dmc_task)
@@ -258,6 +298,41 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     return written
 
 
+def tip_paths(runs: pd.DataFrame, out_dir: Path,
+              at_episodes: tuple[int, ...] = (0, 100, 200)) -> list[Path]:
+    """UR10 Fig. 4-12: the tool tip's path at three points of DQN's training (the thesis: training
+    episodes 0, 100 and 200), from the evaluation nearest each, on the thesis's protocol
+    (`ur10/reach_fixed`, lowest seed); one 3-D panel each, the target ball marked."""
+    written = []
+    picked = runs[(runs.task == "ur10/reach_fixed") & (runs.algo == "dqn")] if len(runs) else runs
+    for experiment, group in picked.groupby("experiment"):
+        run = group.sort_values("seed").iloc[0]
+        paths = read_table(Path(run.run_dir) / TRAJECTORIES)
+        if paths is None or "train_episodes" not in paths.columns:
+            continue
+        paths = paths[paths.episode == 0]
+        evaluations = paths.groupby("env_steps").train_episodes.first()
+        fig = Figure(figsize=(4.2 * len(at_episodes), 4.2))
+        for k, wanted in enumerate(at_episodes):
+            at = int((evaluations - wanted).abs().idxmin())
+            path = paths[paths.env_steps == at]
+            ax = fig.add_subplot(1, len(at_episodes), k + 1, projection="3d")
+            ax.plot(path.ee_x, path.ee_y, path.ee_z, marker=".", linewidth=1)
+            ax.scatter(path.goal_x.iloc[0], path.goal_y.iloc[0], path.ee_z.min(), color="tab:red",
+                       s=40, label="target (x, y)")
+            ax.set_title(f"after {int(evaluations[at])} training episodes ({at} steps): "
+                         f"{int(path.step.max())} actions", fontsize=8)
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+            ax.set_zlabel("z (m)")
+        fig.suptitle(f"{experiment}: ur10/reach_fixed, DQN seed {run.seed}: the tool tip in the "
+                     "greedy policy's evaluation episode (every 5th step and the last)",
+                     fontsize=9)
+        fig.tight_layout()
+        written.append(_save(fig, out_dir / experiment / "ur10_reach_fixed_tip_paths.png"))
+    return written
+
+
 def assembly_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     """UR10 Fig. 4-17: the hexagon assembly seen from above, one panel per algorithm (its lowest
     seed's final evaluation): the true hexagon, the goals the grid can release a ball at, the
@@ -310,8 +385,9 @@ def main(argv=None) -> int:
         return 2
     parser.writable(args.out, "--out")
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
-               + trajectory_plots(runs, args.out) + assembly_plots(runs, args.out)
-               + workspace_map(args.out))
+               + trajectory_plots(runs, args.out) + tip_paths(runs, args.out)
+               + assembly_plots(runs, args.out)
+               + workspace_map(args.out) + optimal_path_renders(args.out))
     for path in written:
         print(f"wrote {path}")
     print(f"plots: {len(written)} figures, indexed in {write_gallery(args.out)}; "

@@ -22,7 +22,8 @@ from pathlib import Path
 
 EVAL_COLUMNS = ("frames", "env_steps", "updates", "episodes", "wall_s", "return_mean", "return_std",
                 "success_rate", "ep_len_mean", "n_episodes")
-# per-step positions of the final evaluation, where a task has them
+# per-step positions of the final evaluation (and, where a task asks, of the first episode of
+# every evaluation), where a task has them
 TRAJECTORIES = "trajectories.csv"
 RECORD_FILES = ("config.yaml", "eval.csv", "train.csv", "summary.json", TRAJECTORIES)
 CHECKPOINT = Path("checkpoint") / "state.pt"
@@ -88,6 +89,7 @@ class RunRecord:
         self.dir = Path(run_dir)
         self.eval_rows: list[dict] = []
         self.train_rows: list[dict] = []
+        self.trace_rows: list[dict] = []
         self.commit = git_commit()  # the code that runs, read at the start, not when it ends
 
     # ---------------------------------------------------------------------------- reading
@@ -114,12 +116,14 @@ class RunRecord:
         # instant as the learner, so a crash between the two writes cannot duplicate a row.
         import torch
         buffer = io.BytesIO()
-        torch.save({**state, "eval_rows": self.eval_rows, "train_rows": self.train_rows}, buffer)
+        torch.save({**state, "eval_rows": self.eval_rows, "train_rows": self.train_rows,
+                    "trace_rows": self.trace_rows}, buffer)
         atomic_write(self.dir / CHECKPOINT, buffer.getvalue())
 
     def restore_tables(self, checkpoint: dict) -> None:
         self.eval_rows = list(checkpoint["eval_rows"])
         self.train_rows = list(checkpoint["train_rows"])
+        self.trace_rows = list(checkpoint.get("trace_rows", []))   # older checkpoints: none
 
     def write_summary(self, **fields) -> None:
         summary = {**fields, "versions": stack_versions(), "git_commit": self.commit}

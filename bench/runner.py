@@ -29,7 +29,6 @@ from bench.loggers import MetricLogger
 from bench.record import TRAJECTORIES, RunRecord, atomic_write, rows_to_csv
 
 EVAL_SEED_OFFSET = 1_000_003  # evaluation episodes never share the training env's random stream
-TRACE_EVERY = 5               # steps between two kept positions of a final-evaluation trajectory
 
 
 class Diverged(RuntimeError):
@@ -94,8 +93,8 @@ def evaluate(env, info, algo, n_episodes: int, seed: int, traces: list | None = 
         if traces is not None and info.trace_columns:
             path = trajectory["next", "trace"].tolist()
             for step, values in enumerate(path, start=1):
-                if step % TRACE_EVERY and step != len(path):
-                    continue   # every TRACE_EVERY-th step (and the last): plots, not replays
+                if step % info.trace_step and step != len(path):
+                    continue   # every trace_step-th step (and the last): plots, not replays
                 traces.append({"episode": len(episodes),
                                "case": names[episode["case"]] if names else "",
                                "step": step,
@@ -213,12 +212,21 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
 
     def log_eval():
         final = counters.env_steps >= total
-        traces = [] if final else None   # the final policy's paths, for trajectory plots
+        # the final policy's paths, for trajectory plots; every evaluation's first one where the
+        # task asks (the UR10 thesis's Fig. 4-12: the tip's path as training goes on)
+        traces = [] if final or info.trace_every_eval else None
         row = {"frames": counters.env_steps * info.action_repeat, "env_steps": counters.env_steps,
                "updates": counters.updates, "episodes": counters.episodes,
                "wall_s": round(counters.wall_s, 3), **run_eval(traces=traces)}
+        if traces and info.trace_every_eval:
+            record.trace_rows += [{"env_steps": counters.env_steps,
+                                   "train_episodes": counters.episodes, **t}
+                                  for t in traces if final or t["episode"] == 0]
+        elif traces:
+            record.trace_rows = traces
         if traces:
-            atomic_write(record.dir / TRAJECTORIES, rows_to_csv(traces, leading=tuple(traces[0])))
+            atomic_write(record.dir / TRAJECTORIES,
+                         rows_to_csv(record.trace_rows, leading=tuple(record.trace_rows[0])))
         record.eval_rows.append(row)
         logger.log("eval", row, counters.env_steps)
         counters.next_eval += int(budget.eval_every)

@@ -46,6 +46,8 @@ class TaskInfo:
     has_success: bool = True                # False: success_rate is NaN (DMC, gym), not a made-up 0
     cases: tuple[str, ...] = ()             # named evaluation cases, cycled in order
     trace_columns: tuple[str, ...] = ()     # per-step positions kept from the final evaluation
+    trace_every_eval: bool = False          # ... and from the first episode of every other one
+    trace_step: int = 5                     # steps between two kept positions (and the last)
 
 
 def default_info(cfg: dict, obs_modes, **declared) -> TaskInfo:
@@ -57,6 +59,8 @@ def default_info(cfg: dict, obs_modes, **declared) -> TaskInfo:
                   "final_metric": str(cfg.get("final_metric", "return_mean")),
                   "obs_modes": tuple(obs_modes),
                   "action_repeat": int(cfg.get("action_repeat", 1)),
+                  "trace_every_eval": cfg.get("trace_evaluations", "final") == "all",
+                  "trace_step": int(cfg.get("trace_step", 5)),
                   "eval_max_steps": int(cfg.get("eval_max_episode_steps")
                                         or cfg["max_episode_steps"])}
     return TaskInfo(**{**fields, **declared})

@@ -30,7 +30,7 @@ from tasks.ur10_model import ArmModel, TargetSampler, grid_world, hexagon_edges,
 
 OBS_MODES = ("state",)
 TRAIN_TARGETS = ("sampled", "eval_set")
-# the assembly's trace (Fig. 4-17): the tool tip, the current objective and the stage
+# the trace (Figs. 4-12, 4-17): the tool tip, the current objective and the stage
 TRACE_COLUMNS = ("ee_x", "ee_y", "ee_z", "goal_x", "goal_y", "stage")
 
 
@@ -71,7 +71,7 @@ class UR10Task(Task):
             held_out = self.draw_targets(np.random.default_rng(int(cfg["eval_seed"])),
                                          int(cfg["n_eval_targets"]))
         super().__init__(cfg, seed, horizon=int(cfg["max_episode_steps"]), cases=held_out,
-                         trace_columns=TRACE_COLUMNS if self.assembly else ())
+                         trace_columns=TRACE_COLUMNS)
 
     # ------------------------------------------------------------- what subclasses provide
     n_joints = 4                      # joints in the observation
@@ -419,8 +419,7 @@ def check(cfg) -> None:
 
 
 def info(cfg: dict):
-    return default_info(cfg, OBS_MODES,
-                        trace_columns=TRACE_COLUMNS if cfg.get("hexagon") else ())
+    return default_info(cfg, OBS_MODES, trace_columns=TRACE_COLUMNS)
 
 
 def make(cfg, seed: int, evaluation: bool = False) -> UR10Task:

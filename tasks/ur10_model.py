@@ -166,6 +166,17 @@ class GridWorld:
             dist[frontier] = step
         return dist.reshape(-1)
 
+    def shortest_path(self, start: int, goal_mask: np.ndarray) -> list[tuple[int, int]]:
+        """(action, pose after it) along one fewest-actions path from `start` into goal_mask, a
+        move at least (Fig. 4-14: the optimal path, move by move)."""
+        dist = self.steps_to_set(goal_mask)
+        path, pose = [], start
+        while not path or not goal_mask[pose]:
+            action = min(range(self.n_actions), key=lambda a: dist[self.move(pose, a)[0]])
+            pose = self.move(pose, action)[0]
+            path.append((action, pose))
+        return path
+
     def _one_move(self, cost: np.ndarray) -> np.ndarray:
         """Fewest actions to each pose when the poses cost `cost` now, after one more action (a
         move sets one joint to any of its values, its own included: the poses that agree with a

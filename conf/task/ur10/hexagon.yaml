@@ -11,6 +11,8 @@ train_targets: eval_set
 n_eval_targets: 1
 eval_seed: ${seed}
 max_episode_steps: 300       # 25 actions a stage
+trace_evaluations: final     # the final evaluation's paths only (Fig. 4-17), ...
+trace_step: 5                # ... every 5th step
 hexagon:
   # The thesis's grid has 47 collision-free tool tips over the table within the catch radius of a
   # ball's height, so no hexagon has all six vertices within 20 mm of one: each vertex's goal is

@@ -42,6 +42,10 @@ reward:                      # eq. (4-1)
   # not finish (shaping: step_penalty). `progress` pays the distance closed (in catch radii, x0.1)
   # minus 0.1 per step: dense like 1/d, but it never pays to hover.
   shaping: progress
+# trajectories.csv: the tool tip's path in the first episode of every evaluation (Fig. 4-12: the
+# tip's path as training goes on), and in every episode of the final one
+trace_evaluations: all
+trace_step: 1                # every step: a trained reach is 3 or 4 actions
 metrics: [steps_to_target, optimal_steps]   # eval.csv columns, read at each episode's last step
 metric_goals: {steps_to_target: min, optimal_steps: min, success_rate: max, return_mean: max}
 final_metric: steps_to_target
