@@ -10,6 +10,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from bench import plots
 from bench.config import ConfigError, options, validate
 from bench.record import EVAL_COLUMNS
 from bench.reliability import KILL_RUNS
@@ -102,6 +103,23 @@ def test_record_schema(tmp_path):
     before = (run / "eval.csv").read_text()
     assert train(run, "budget=smoke").returncode == 0
     assert (run / "eval.csv").read_text() == before
+
+
+def test_ur10_traces_the_tip_at_every_evaluation_for_fig_4_12(tmp_path):
+    run = tmp_path / "run"
+    assert train(run, "task=ur10/reach_fixed", "algo=dqn", "budget=smoke").returncode == 0
+    paths = pd.read_csv(run / "trajectories.csv")
+    evaluations = pd.read_csv(run / "eval.csv")
+    assert sorted(paths.env_steps.unique()) == evaluations.env_steps.tolist()   # every one
+    assert (paths.groupby("env_steps").episode.max() == 0).all()   # its first episode
+    first = paths[paths.env_steps == 0]
+    assert first.step.tolist() == list(range(1, len(first) + 1))   # every step of it
+    assert len(first) == evaluations.ep_len_mean.iloc[0]
+    assert (paths.groupby("env_steps").train_episodes.first().values
+            == evaluations.episodes.values).all()
+    from bench.stats import load_runs
+    written = plots.tip_paths(load_runs(tmp_path), tmp_path / "plots", at_episodes=(0, 1))
+    assert [p.name for p in written] == ["ur10_reach_fixed_tip_paths.png"]
 
 
 def _eval_without_wall(run: Path) -> pd.DataFrame:

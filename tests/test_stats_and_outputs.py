@@ -162,7 +162,8 @@ def test_plots_from_records(records, tmp_path):
     assert headings == [figure.number for figure in FIGURES]
     embedded = re.findall(r"!\[[^]]*\]\(([^)]+)\)", gallery)
     assert {"ur10_tab4_5/ur10_reach_curves.png", "ur10_tab4_5/paper_vs_ours.png",
-            "ur10/workspace_map.png"} <= set(embedded)   # the last from the config: no records
+            "ur10/workspace_map.png", "ur10/optimal_path.png"} <= set(embedded)   # the last two
+    # from the config and the arm model alone: no records
     assert all((out / image).exists() for image in embedded)
     for figure in FIGURES:
         entry = gallery.split(f"### {figure.number}:")[1].split("\n### ")[0]
