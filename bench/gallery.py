@@ -119,9 +119,11 @@ FIGURES = (
            WBM_TAB6_7),
     Figure(WBM, "Fig. 7d", "Whole-body manipulation",
            "each level's training return, HRL from scratch vs over pre-trained levels",
-           ("wbm_tab8_9/kelo_whole_body_curves.png",),
-           "The whole task's evaluations against env steps, per method; per-level returns are "
-           "not drawn yet (issue 18).",
+           ("wbm_tab8_9/kelo_whole_body_level_returns.png",
+            "wbm_tab8_9/kelo_whole_body_curves.png"),
+           "Each level's training return (train.csv, as the HRL learners log it) against env "
+           "steps, per method, IQM over seeds (3 from scratch, 2 over pre-trained levels); then "
+           "the whole task's evaluations. At 200k env steps, the thesis's 95M-110M.",
            WBM_TAB8_9),
     Figure(WBM, "Fig. 8", "Trajectories to goals at different angles",
            "PPO's and SAC's base paths to four goals, against the straight line",

@@ -298,6 +298,51 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     return written
 
 
+# the levels of the whole-body thesis's HRL agents, as `algos.hierarchical` logs their returns
+LEVEL_RETURNS = {"high_return": "high level", "nav_return": "navigation level",
+                 "man_return": "manipulation level"}
+
+
+def level_returns(runs: pd.DataFrame, out_dir: Path, points: int = 25) -> list[Path]:
+    """WBM Fig. 7d: each level's training return (the hierarchical learners log it per batch in
+    train.csv, over the episodes that ended in it), one panel a level, a curve per method: IQM
+    over seeds with its 95% CI, each seed's logged points interpolated onto `points` shared env
+    steps (a batch that ended no episode logs none)."""
+    written = []
+    drawn = runs[runs.status.isin(["completed", "interrupted"])] if len(runs) else runs
+    for (experiment, task), group in drawn.groupby(["experiment", "task"]):
+        logged = {d: t for d in group.run_dir
+                  if (t := read_table(Path(d) / "train.csv")) is not None
+                  and "high_return" in t.columns}
+        if not logged:
+            continue
+        fig = Figure(figsize=(5 * len(LEVEL_RETURNS), 4))
+        axes = fig.subplots(1, len(LEVEL_RETURNS), squeeze=False)[0]
+        for ax, (column, level) in zip(axes, LEVEL_RETURNS.items()):
+            for (algo, variant), of_config in group[group.run_dir.isin(logged)].groupby(
+                    ["algo", "variant"]):
+                series = [logged[d][["env_steps", column]].dropna() for d in of_config.run_dir]
+                series = [s for s in series if len(s) > 1]
+                if not series:
+                    continue
+                grid = np.linspace(max(s.env_steps.iloc[0] for s in series),
+                                   min(s.env_steps.iloc[-1] for s in series), points)
+                curves = np.stack([np.interp(grid, s.env_steps, s[column]) for s in series])
+                iqm, low, high = curve_estimates(curves)
+                name = f"{algo} ({variant})" if variant else algo
+                line, = ax.plot(grid, iqm, label=f"{name} (n={len(curves)})")
+                ax.fill_between(grid, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
+            ax.set_title(level, fontsize=9)
+            ax.set_xlabel("env steps")
+            ax.set_ylabel("training return (IQM, 95% CI)")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+        fig.suptitle(f"{experiment}: {task}, each level's training return")
+        fig.tight_layout()
+        written.append(_save(fig, out_dir / experiment / f"{_slug(task)}_level_returns.png"))
+    return written
+
+
 def tip_paths(runs: pd.DataFrame, out_dir: Path,
               at_episodes: tuple[int, ...] = (0, 100, 200)) -> list[Path]:
     """UR10 Fig. 4-12: the tool tip's path at three points of DQN's training (the thesis: training
@@ -385,7 +430,8 @@ def main(argv=None) -> int:
         return 2
     parser.writable(args.out, "--out")
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
-               + trajectory_plots(runs, args.out) + tip_paths(runs, args.out)
+               + trajectory_plots(runs, args.out) + level_returns(runs, args.out)
+               + tip_paths(runs, args.out)
                + assembly_plots(runs, args.out)
                + workspace_map(args.out) + optimal_path_renders(args.out))
     for path in written:
