@@ -242,3 +242,17 @@ def test_training_rows_average_the_last_tenth_and_tables_split_by_paper_table(tm
     assert high.verdict == "indicative" and high.protocol == "training average"
     assert high["mean"] == pytest.approx(15.5)
     assert (tables / "wbm_tab8.md").read_text().startswith("# wbm_tab8: ours vs paper")
+
+
+def test_level_returns_interpolate_each_seeds_logged_points(records, tmp_path):
+    """WBM Fig. 7d from train.csv: a batch that ended no episode logs no level return (NaN)."""
+    from bench.stats import load_runs
+    for seed, offset in enumerate([0.0, 10.0, 20.0]):
+        run = records / "ur10_tab4_5" / "ur10/reach" / "dqn" / f"seed_{seed}"
+        pd.DataFrame({"env_steps": [0, 100, 200, 300], "updates": [0, 1, 2, 3],
+                      "high_return": [offset, np.nan, offset + 2, offset + 3],
+                      "nav_return": [1.0, 2.0, np.nan, 4.0],
+                      "man_return": [0.0, 0.0, 1.0, 1.0]}).to_csv(run / "train.csv", index=False)
+    written = plots.level_returns(load_runs(records), tmp_path, points=4)
+    assert [p.name for p in written] == ["ur10_reach_level_returns.png"]   # dqn only: random
+    assert written[0].read_bytes()[:4] == b"\x89PNG"                          # logs no levels
