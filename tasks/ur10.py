@@ -181,8 +181,9 @@ class UR10Task(Task):
         ep = self.ep
         ep.collision = self.move_arm(action)
         distance = self.distance()
-        reward = self.reward_at(distance) + self.alignment_reward()
-        if distance < self.catch_radius and self.aligned():
+        completes = distance < self.catch_radius and self.aligned()
+        reward = self.reward_at(distance, completes) + self.alignment_reward()
+        if completes:
             self.finish_stage()
         ep.last_distance = self.distance()     # to the next objective once a stage is done
         return reward
@@ -199,16 +200,17 @@ class UR10Task(Task):
         done = self.ep.stage >= self.stages
         return done, done
 
-    def reward_at(self, distance: float) -> float:
-        """Eq. (4-1) for a step that ends `distance` from the objective: a stage reward inside the
-        catch radius, a penalty beyond `far_distance`, else the shaping term chosen in the config
-        (see conf/task/ur10/reach.yaml for why)."""
+    def reward_at(self, distance: float, completes: bool | None = None) -> float:
+        """Eq. (4-1) for a step that ends `distance` from the objective: a stage reward on the step
+        that completes the stage (inside the catch radius; for a bar, also at its heading: one
+        that hovers there misaligned is paid nothing more), a penalty beyond `far_distance`, else
+        the shaping term chosen in the config (see conf/task/ur10/reach.yaml for why)."""
         # `progress` pays the distance closed (in catch radii, x0.1) on every step, the catching one
         # included, so that over a stage it sums to the start distance whatever the path: the
         # shaping then never prefers a longer path, and the 0.1 step cost prefers the shortest.
         progress = (self.ep.last_distance - distance) / self.catch_radius * 0.1 - 0.1 \
             if self.shaping == "progress" else 0.0
-        if distance < self.catch_radius:
+        if distance < self.catch_radius if completes is None else completes:
             return self.stage_rewards[self.ep.stage % 2] + progress
         far = self.far_penalty if distance > self.far else 0.0
         if self.shaping == "inverse_distance":   # eq. (4-1) as printed

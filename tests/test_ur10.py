@@ -276,3 +276,21 @@ def test_a_bar_is_picked_only_at_its_heading_and_keeps_its_offset():
     assert np.cos(env.ep.offset) == pytest.approx(-1.0, abs=0.02)   # picked half a turn round
     # carried, the bar's heading is the tool's plus the offset it was picked with
     assert env.bar_heading() == pytest.approx(env.tool_heading() + env.ep.offset)
+
+
+def test_hovering_misaligned_over_a_bar_earns_no_stage_reward():
+    """The stage reward comes once, with the stage: SAC found that hovering within the catch
+    radius at the wrong heading paid the pick's +10 on every step (return 5583, no bar picked)."""
+    env = make(BARS, 1, evaluation=True)
+    td = env.reset()
+    bar, heading = env.ep.objectives[0], env.ep.headings[0]
+    env.ep.q = _pose_over(env, bar, heading + np.pi / 2)
+    env.ep.ee, _ = env.arm.pose(env.ep.q)
+    env.ep.axes = env.arm.tool_axes()
+    env.ep.last_distance, env.ep.last_heading_gap = env.distance(), env.heading_gap()
+    rewards = []
+    for _ in range(3):
+        td["action"] = torch.zeros(6)
+        td = env.step(td)["next"].clone()
+        rewards.append(td["reward"].item())
+    assert env.ep.stage == 0 and max(rewards) < 0.0   # the step cost, nothing else
