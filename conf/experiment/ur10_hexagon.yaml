@@ -13,8 +13,8 @@ defaults:
 
 name: ur10_hexagon
 
-# The bars, beyond the thesis: SAC on continuous control of all six joints, 3 seeds of 60k steps
-# (~20 min a seed on one core).
+# The bars, beyond the thesis: SAC on continuous control of all six joints, 3 seeds of 40k steps
+# (~15 min a seed on one core).
 sweeps:
   - {task: ur10/hexagon, algo: "random,qlearning,dqn", seed: "0,1,2,3,4"}
   - {task: ur10/hexagon_bars, algo: sac, seed: "0,1,2"}

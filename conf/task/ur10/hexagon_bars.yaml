@@ -22,5 +22,5 @@ metric_goals: {steps_to_complete: min, bars_placed: max, stages_done: max, steps
 final_metric: bars_placed
 budgets:
   smoke: {total_steps: 600, eval_every: 300, eval_episodes: 1, train_log_every: 100}
-  cpu: {total_steps: 60000, eval_every: 5000, eval_episodes: 1, train_log_every: 1000}
+  cpu: {total_steps: 40000, eval_every: 5000, eval_episodes: 1, train_log_every: 1000}
   paper: {total_steps: 1000000, eval_every: 10000, eval_episodes: 1, train_log_every: 1000}
