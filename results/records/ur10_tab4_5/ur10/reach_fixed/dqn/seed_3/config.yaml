@@ -89,6 +89,8 @@ task:
     place_reward: 20.0
     far_penalty: -1.0
     shaping: progress
+  trace_evaluations: all
+  trace_step: 1
   metrics:
   - steps_to_target
   - optimal_steps
@@ -176,7 +178,7 @@ psl:
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3
