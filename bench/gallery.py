@@ -68,8 +68,9 @@ FIGURES = (
            "the tip's positions in episodes 0, 100 and 200 of DQN's training",
            ("ur10_tab4_5/ur10_reach_fixed_tip_paths.png",),
            "DQN on the thesis's protocol (`ur10/reach_fixed`, lowest seed): the greedy policy's "
-           "evaluation episode nearest training episodes 0, 100 and 200, where the thesis drew "
-           "its exploring training episodes.",
+           "evaluation episode nearest training episodes 0, 100 and 200, each after the one "
+           "before (ours is at the optimum within ~350 episodes, evaluated every 1000 steps), "
+           "where the thesis drew its exploring training episodes.",
            UR10_TAB4_5),
     Figure(UR10, "Fig. 4-13", "Comparison after training",
            "steps to the target of the trained DQN vs an untrained robot over 100 episodes (~3 vs "

@@ -349,6 +349,8 @@ def tip_paths(runs: pd.DataFrame, out_dir: Path,
     episodes 0, 100 and 200), from the evaluation nearest each, on the thesis's protocol
     (`ur10/reach_fixed`, lowest seed); one 3-D panel each, the target ball marked."""
     written = []
+    geometry = compose_config("task=ur10/reach_fixed").task.geometry
+    ball_z = geometry.table.top + geometry.ball_radius
     picked = runs[(runs.task == "ur10/reach_fixed") & (runs.algo == "dqn")] if len(runs) else runs
     for experiment, group in picked.groupby("experiment"):
         run = group.sort_values("seed").iloc[0]
@@ -358,20 +360,24 @@ def tip_paths(runs: pd.DataFrame, out_dir: Path,
         paths = paths[paths.episode == 0]
         evaluations = paths.groupby("env_steps").train_episodes.first()
         fig = Figure(figsize=(4.2 * len(at_episodes), 4.2))
+        at = -1
         for k, wanted in enumerate(at_episodes):
-            at = int((evaluations - wanted).abs().idxmin())
+            # the nearest evaluation after the last one shown (ours takes fewer episodes than 200
+            # and its evaluations are 1000 steps apart: two wanted counts may share the nearest)
+            later = evaluations[evaluations.index > at]
+            at = int((later - wanted).abs().idxmin()) if len(later) else at
             path = paths[paths.env_steps == at]
             ax = fig.add_subplot(1, len(at_episodes), k + 1, projection="3d")
             ax.plot(path.ee_x, path.ee_y, path.ee_z, marker=".", linewidth=1)
-            ax.scatter(path.goal_x.iloc[0], path.goal_y.iloc[0], path.ee_z.min(), color="tab:red",
-                       s=40, label="target (x, y)")
+            ax.scatter(path.goal_x.iloc[0], path.goal_y.iloc[0], ball_z, color="tab:red", s=40,
+                       label="target")
             ax.set_title(f"after {int(evaluations[at])} training episodes ({at} steps): "
                          f"{int(path.step.max())} actions", fontsize=8)
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
             ax.set_zlabel("z (m)")
         fig.suptitle(f"{experiment}: ur10/reach_fixed, DQN seed {run.seed}: the tool tip in the "
-                     "greedy policy's evaluation episode (every 5th step and the last)",
+                     "greedy policy's evaluation episode, step by step (the target in red)",
                      fontsize=9)
         fig.tight_layout()
         written.append(_save(fig, out_dir / experiment / "ur10_reach_fixed_tip_paths.png"))
