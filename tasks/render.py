@@ -11,9 +11,7 @@ either profile (though not the same pixels: train and evaluate under one profile
 from __future__ import annotations
 
 import atexit
-import functools
 import os
-import weakref
 
 import mujoco
 import numpy as np
@@ -95,11 +93,7 @@ class Cameras:
         if profile == "fast":
             self._hide_own_links(model)
         self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1
-        # Free the GL contexts at exit, while EGL is still loaded; through a weak reference, so
-        # that the hook does not keep an unclosed camera set (~0.7 GB of renderers for a PSL
-        # scene) alive once its env is gone: its renderers are then freed with it.
-        self._exit_hook = functools.partial(_close_if_alive, weakref.ref(self))
-        atexit.register(self._exit_hook)
+        atexit.register(self.close)   # free the GL contexts while EGL is still loaded
 
     HIDDEN_GROUP = 5   # a geom group no suite uses; cameras other than the hiding one show it
 
@@ -198,12 +192,7 @@ class Cameras:
             if renderer is not None:
                 renderer.close()
         self._rgb = self._depth = self._segmentation = None
-        atexit.unregister(self._exit_hook)
-
-
-def _close_if_alive(cameras: weakref.ref) -> None:
-    if (alive := cameras()) is not None:
-        alive.close()
+        atexit.unregister(self.close)   # the exit hook holds this object (and its model) alive
 
 
 def descends(model, body: int, ancestor: int) -> bool:

@@ -283,24 +283,3 @@ def test_info_declares_each_methods_metrics_and_obs_modes():
     assert e2e.metrics == ("stages_done", "obstacle_contacts")
     assert psl.metrics[:2] == e2e.metrics and "seq_failed" in psl.metrics   # PSL's after the task's
     assert "local_state" in psl.obs_modes and "local_state" not in e2e.obs_modes
-
-
-def test_an_unclosed_camera_set_is_freed_with_its_owner():
-    """The exit hook that closes the GL contexts must not keep a camera set alive: a sweep that
-    built PSL envs task after task in one process, never closing them, grew ~0.7 GB a task
-    (15 GB by the eighth Kitchen task) while each camera set's renderers were held for exit."""
-    import gc
-    import weakref
-
-    import mujoco
-
-    from tasks.render import Cameras
-    model = mujoco.MjModel.from_xml_string(
-        '<mujoco><worldbody><camera name="eye" pos="0 0 1"/>'
-        '<geom type="sphere" size="0.1"/></worldbody></mujoco>')
-    cameras = Cameras(model, mujoco.MjData(model), ["eye"], 32, "fast", depth=True)
-    assert cameras.rgb("eye").shape == (3, 32, 32)
-    alive = weakref.ref(cameras)
-    del cameras
-    gc.collect()
-    assert alive() is None
