@@ -159,11 +159,15 @@ def main(argv=None) -> int:
     old_rows = pd.read_csv(summary_path) if summary_path.exists() else empty
     old_poses = pd.read_csv(poses_path) if poses_path.exists() else empty
     for task in names:   # each task's rows are written as soon as they are measured
+        # each env closed once measured: unclosed, a PSL scene's renderers (~0.7 GB) are kept
+        # for exit (tasks.render), and a run over every task grew past 15 GB
         env, algo = make(task, "seq.mode=teleport")
         poses = measure_poses(env, task, args.resets)
         teleport = rollouts(env, algo, args.episodes)
+        env.close()
         env, algo = make(task, "seq.mode=plan")
         planned = rollouts(env, algo, args.episodes)
+        env.close()
         row = pd.DataFrame([summarise(task, poses, teleport, planned)])
         print(row.to_string(index=False), flush=True)
         old_rows = pd.concat([old_rows[old_rows["task"] != task], row]).sort_values("task")

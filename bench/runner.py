@@ -10,6 +10,7 @@ import logging
 import math
 import random
 import signal
+import sys
 import threading
 import time
 import traceback
@@ -181,8 +182,12 @@ def train(cfg: DictConfig, run_dir: Path, variant: str = "") -> dict:
                 "variant": variant}
     record.write_config(OmegaConf.to_yaml(cfg, resolve=True))
     counters = Counters()
+    # The envs a run builds, closed when it ends however it ends: a pixel env's renderers are
+    # freed only by close() (tasks.render keeps them for exit otherwise), and a sweep under the
+    # basic launcher runs job after job in one process (PSL scenes: ~0.7 GB a run, kept).
+    opened = []
     try:
-        return _train(cfg, record, counters, identity)
+        return _train(cfg, record, counters, identity, opened)
     except Exception as error:  # noqa: BLE001 - a failed run is recorded, the sweep goes on
         status = "diverged" if isinstance(error, Diverged) else "failed"
         record.flush_tables()
@@ -191,18 +196,26 @@ def train(cfg: DictConfig, run_dir: Path, variant: str = "") -> dict:
                        wall_s=counters.wall_s, final_metrics={})
         record.write_summary(**summary)
         return summary
+    finally:
+        for env in opened:
+            try:
+                env.close()
+            except Exception as error:  # noqa: BLE001 - the run's record is written already
+                print(f"warning: closing the env failed ({error})", file=sys.stderr)
 
 
-def _train(cfg, record: RunRecord, counters: Counters, identity: dict) -> dict:
+def _train(cfg, record: RunRecord, counters: Counters, identity: dict, opened: list) -> dict:
     torch.set_num_threads(int(cfg.threads))
     logging.getLogger("torchrl").setLevel(logging.WARNING)  # per-buffer INFO lines drown the bar
     seed_everything(int(cfg.seed))
     budget, num_envs, seed = cfg.budget, int(cfg.num_envs), int(cfg.seed)
     info = tasks.info(cfg.task)
     env = tasks.make(cfg.task, seed=seed, num_envs=num_envs)
+    opened.append(env)
     if num_envs > 1:
         counters.episode_return, counters.episode_length = [0.0] * num_envs, [0] * num_envs
     eval_env = tasks.make(cfg.task, seed=seed + EVAL_SEED_OFFSET, evaluation=True)
+    opened.append(eval_env)
     algo = algos.build(cfg.algo, eval_env.observation_spec, eval_env.action_spec,
                        workdir=record.dir, pretrained=pretrained.load(cfg.algo))
     logger = MetricLogger(cfg.logger, record.dir, identity)

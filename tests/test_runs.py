@@ -337,3 +337,21 @@ def test_vectorised_collection_steps_every_env(tmp_path, algo):
     # 4 envs x 600 agent steps: each DMC episode is 500 agent steps, so 4 ended episodes
     assert summary["episodes"] == 4
     assert summary["updates"] > 0
+
+
+def test_a_run_closes_the_envs_it_built(tmp_path, monkeypatch):
+    """A sweep under the basic launcher runs job after job in one process: a run that left its
+    envs open kept a PSL scene's renderers (~0.7 GB) to the end of the sweep."""
+    import tasks
+    from bench import runner
+    built = []
+    make = tasks.make
+
+    def recording_make(*args, **kwargs):
+        built.append(make(*args, **kwargs))
+        return built[-1]
+
+    monkeypatch.setattr(tasks, "make", recording_make)
+    cfg = compose_cfg("task=ur10/reach", "algo=random", "budget=smoke")
+    assert runner.train(cfg, tmp_path / "run")["status"] == "completed"
+    assert len(built) == 2 and all(env.is_closed for env in built)   # training and evaluation
