@@ -20,13 +20,15 @@ sweeps:
   - {task: ur10/hexagon_bars, algo: sac, seed: "0,1,2"}
 
 table:
-  - {task: ur10/hexagon, algo: random, metric: balls_placed}
+  - {task: ur10/hexagon, algo: random, metric: balls_placed,
+     note: "the thesis prints no number for the assembly (Fig. 4-17 is a picture)"}
   - {task: ur10/hexagon, algo: qlearning, metric: balls_placed}
   - {task: ur10/hexagon, algo: dqn, metric: balls_placed}
   - {task: ur10/hexagon, algo: qlearning, metric: success_rate}
   - {task: ur10/hexagon, algo: dqn, metric: success_rate}
   - {task: ur10/hexagon, algo: qlearning, metric: steps_per_ball}
-  - {task: ur10/hexagon, algo: dqn, metric: steps_per_ball}
+  - {task: ur10/hexagon, algo: dqn, metric: steps_per_ball,
+     note: "against the grid's optimum, optimal_steps / 6"}
   - {task: ur10/hexagon, algo: dqn, label: grid optimum (per ball = /6), metric: optimal_steps}
   - {task: ur10/hexagon, algo: dqn, metric: steps_to_complete}
   - {task: ur10/hexagon, algo: dqn, metric: shape_error,
