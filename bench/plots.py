@@ -164,9 +164,6 @@ def optimal_path_renders(out_dir: Path) -> list[Path]:
     """UR10 Fig. 4-14: the arm at each move of the fewest-actions path to the thesis protocol's
     target (`ur10/reach_fixed`, seed 0), rendered from our MuJoCo model. From the config and the
     grid's BFS, no records: it is what a policy that scores the optimum does."""
-    import mujoco
-
-    from tasks.render import open_renderer
     from tasks.ur10 import make
     from tasks.ur10_model import JOINT_NAMES, ArmModel
     env = make(compose_config("task=ur10/reach_fixed").task, 0, evaluation=True)
@@ -174,18 +171,12 @@ def optimal_path_renders(out_dir: Path) -> list[Path]:
     world, ball = env.world, env.objective()
     path = world.shortest_path(env.ep.pose, world.catch_states(ball, env.catch_radius))
     arm = ArmModel(env.cfg["geometry"], tuple(env.cfg["held_joints"].values()))
-    arm.data.mocap_pos[arm.model.body("target_ball").mocapid[0]] = ball
-    renderer = open_renderer(arm.model, 320)
-    camera = mujoco.MjvCamera()
-    camera.lookat[:], camera.distance, camera.azimuth, camera.elevation = \
-        (-0.6, 0.0, 0.9), 2.6, 150.0, -25.0
     poses = [(None, env.ep.pose)] + path
+    images = arm.render([world.angles(pose) for _, pose in poses], ball)
     fig = Figure(figsize=(3.2 * len(poses), 3.6))
     axes = fig.subplots(1, len(poses), squeeze=False)[0]
-    for k, (ax, (action, pose)) in enumerate(zip(axes, poses)):
-        arm.pose(world.angles(pose))
-        renderer.update_scene(arm.data, camera)
-        ax.imshow(renderer.render())
+    for k, (ax, (action, pose), image) in enumerate(zip(axes, poses, images)):
+        ax.imshow(image)
         ax.set_axis_off()
         if action is None:
             ax.set_title("start", fontsize=9)
@@ -193,7 +184,6 @@ def optimal_path_renders(out_dir: Path) -> list[Path]:
             joint = int(np.searchsorted(np.cumsum(world.shape), action, side="right"))
             ax.set_title(f"move {k}: {JOINT_NAMES[joint]} to {world.angles(pose)[joint]:.2f} rad",
                          fontsize=9)
-    renderer.close()
     fig.suptitle(f"ur10/reach_fixed (seed 0): the optimal path, {len(path)} moves "
                  "(BFS on the grid); the red ball is the target", fontsize=9)
     fig.tight_layout()
@@ -411,7 +401,7 @@ def assembly_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
             path = read_table(Path(run.run_dir) / TRAJECTORIES)
             if path is not None and len(path):
                 for ball, leg in path.groupby(path.stage // 2):
-                    ax.plot(leg.ee_x, leg.ee_y, linewidth=1, color=f"C{int(ball) % 10}")
+                    ax.plot(leg.ee_x, leg.ee_y, linewidth=1, marker=".", color=f"C{int(ball) % 10}")
                 placed = int(path.stage.max()) // 2
                 ax.set_title(f"{algo} (seed {run.seed}): {placed} of 6 placed", fontsize=9)
             ax.set_xlabel("x (m)")

@@ -131,7 +131,8 @@ BAD_INPUTS = [
 ]
 
 # the record files each reader reads (the leaderboard takes final metrics from summary.json)
-READS = {"bench.leaderboard": {"summary.json"}, "bench.plots": {"summary.json", "eval.csv"}}
+READS = {"bench.leaderboard": {"summary.json"},
+         "bench.plots": {"summary.json", "eval.csv", "train.csv"}}   # train.csv: Fig. 7d's levels
 DAMAGE = {  # what each damaged-record case does to one copy of a good record
     "truncated summary.json": ("summary.json", lambda b: b[: len(b) // 2]),
     "summary.json a list": ("summary.json", lambda b: b"[1, 2]\n"),

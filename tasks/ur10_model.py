@@ -232,6 +232,22 @@ class ArmModel:
         touches = bool((self._is_arm[pairs].any(1) & self._is_obstacle[pairs].any(1)).any())
         return self.data.site_xpos[self.ee_site].copy(), touches
 
+    def render(self, poses, ball, size: int = 320) -> list[np.ndarray]:
+        """RGB images of the arm at each of `poses` (joint angles), the target ball at `ball`,
+        from a fixed camera behind the table (Fig. 4-14)."""
+        from tasks.render import open_renderer
+        self.data.mocap_pos[self.model.body("target_ball").mocapid[0]] = ball
+        renderer, camera = open_renderer(self.model, size), mujoco.MjvCamera()
+        camera.lookat[:], camera.distance, camera.azimuth, camera.elevation = \
+            (-0.6, 0.0, 0.9), 2.6, 150.0, -25.0
+        images = []
+        for angles in poses:
+            self.pose(angles)
+            renderer.update_scene(self.data, camera)
+            images.append(renderer.render())
+        renderer.close()
+        return images
+
     def tool_axes(self) -> np.ndarray:
         """The tool frame's axes (columns, world frame) at the last `pose`: z along the magnet."""
         return self.data.site_xmat[self.ee_site].reshape(3, 3).copy()
