@@ -45,6 +45,13 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def _iqm_band(ax, x, curves: np.ndarray, label: str) -> None:
+    """A curve of the IQM over runs (runs x points) with its 95% CI as a band."""
+    iqm, low, high = curve_estimates(curves)
+    line, = ax.plot(x, iqm, label=label)
+    ax.fill_between(x, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
+
+
 def curve_labels(experiment: str) -> dict[tuple, str]:
     """(task, algo, variant) -> the label the experiment's table gives those runs, so that two
     configs of one algorithm (PSL's SAC and E2E's SAC) are two curves, named as in the table."""
@@ -101,13 +108,10 @@ def learning_curves(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
                     curves, steps = load_curves(of_config.run_dir, metric, x)
                     if curves is None:
                         continue
-                    iqm, low, high = curve_estimates(curves)
                     stopped = (of_config.status == "interrupted").sum()
                     note = f", {stopped} interrupted" if stopped else ""
                     name = _label(labels, task, algo, variant)
-                    line, = ax.plot(steps, iqm, label=f"{name} (n={len(curves)}{note})")
-                    ax.fill_between(steps, low, high, color=line.get_color(), alpha=0.2,
-                                    linewidth=0)
+                    _iqm_band(ax, steps, curves, f"{name} (n={len(curves)}{note})")
                 if metric in ("steps_to_target", "steps_to_complete") and "optimal_steps" in \
                         first_eval.columns:
                     optimal, steps = load_curves(group.run_dir, "optimal_steps")
@@ -318,10 +322,8 @@ def level_returns(runs: pd.DataFrame, out_dir: Path, points: int = 25) -> list[P
                 grid = np.linspace(max(s.env_steps.iloc[0] for s in series),
                                    min(s.env_steps.iloc[-1] for s in series), points)
                 curves = np.stack([np.interp(grid, s.env_steps, s[column]) for s in series])
-                iqm, low, high = curve_estimates(curves)
                 name = f"{algo} ({variant})" if variant else algo
-                line, = ax.plot(grid, iqm, label=f"{name} (n={len(curves)})")
-                ax.fill_between(grid, low, high, color=line.get_color(), alpha=0.2, linewidth=0)
+                _iqm_band(ax, grid, curves, f"{name} (n={len(curves)})")
             ax.set_title(level, fontsize=9)
             ax.set_xlabel("env steps")
             ax.set_ylabel("training return (IQM, 95% CI)")

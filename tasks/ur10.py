@@ -360,7 +360,8 @@ class UR10BarsTask(UR10ContinuousTask):
 
     def move_arm(self, action) -> bool:
         blocked = super().move_arm(action)
-        self.arm.pose(self.ep.q)   # the kept pose's frame (a refused move left the arm there)
+        if blocked:   # a refused move left the model at the refused pose: back to the kept one
+            self.arm.pose(self.ep.q)
         self.ep.axes = self.arm.tool_axes()
         return blocked
 
