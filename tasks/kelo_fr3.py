@@ -3,8 +3,8 @@
 control-mode variants (`navigation_active4`, `navigation_active8`, `manipulation_velocity`).
 
 Evaluation envs cycle through the task's named `eval_cases` (the thesis's test protocols, Tables
-V, VII, IX). Every step keeps the base, end-effector and goal positions (`trace`: the trajectory
-plots of Figs. 8 and 10).
+V, VII, IX). Every step keeps the base, end-effector and goal positions and the moved arm joints
+(`trace`: the trajectory plots of Figs. 8-10).
 """
 from __future__ import annotations
 
@@ -16,10 +16,19 @@ from torchrl.data import Categorical, Composite
 
 from tasks import TaskConfigError, plain
 from tasks.base import Task, box, default_info, flag, integer, vector
-from tasks.kelo_model import ARM_CONTROLS, BASE_CONTROLS, Robot, to_base_frame, wrap_angle
+from tasks.kelo_model import (
+    ARM_CONTROLS,
+    BASE_CONTROLS,
+    MOVED_JOINTS,
+    Robot,
+    to_base_frame,
+    wrap_angle,
+)
 
 OBS_MODES = ("state",)
-TRACE_COLUMNS = ("base_x", "base_y", "ee_x", "ee_y", "ee_z", "goal_x", "goal_y", "goal_z")
+# ... and the time since reset (s) with the positions of the moved arm joints 1, 2, 4 (rad): Fig. 9
+TRACE_COLUMNS = ("base_x", "base_y", "ee_x", "ee_y", "ee_z", "goal_x", "goal_y", "goal_z",
+                 "time", "q1", "q2", "q4")
 ARM_ACTIONS = 27            # the manipulation task's discrete actions: 3 joints x (-1 | 0 | 1)
 STILL = np.zeros(3)         # a zero base twist, or no arm joint moved
 NAVIGATION, MANIPULATION = 0, 1   # the whole-body task's levels, as its `level` input numbers them
@@ -80,7 +89,8 @@ class KeloTask(Task):
 
     def trace(self) -> np.ndarray:
         xy, _ = self.robot.base_pose()
-        return np.concatenate([xy, self.robot.ee(), self.goal()])
+        return np.concatenate([xy, self.robot.ee(), self.goal(), [self.robot.data.time],
+                               self.robot.arm_q()[list(MOVED_JOINTS)]])
 
     def sim_state(self):
         return self.robot.get_state()
