@@ -134,8 +134,10 @@ FIGURES = (
     Figure(WBM, "Fig. 9", "Position vs velocity control for manipulation",
            "sample end-effector paths and the joint positions over time",
            ("wbm_tab6_7/kelo_manipulation_trajectories.png",
-            "wbm_tab6_7/kelo_manipulation_velocity_trajectories.png"),
-           "End-effector paths only; joint positions over time are not drawn yet (issue 18).",
+            "wbm_tab6_7/kelo_manipulation_velocity_trajectories.png",
+            "wbm_tab6_7/joint_positions.png"),
+           "The final policy's evaluation: end-effector paths of every trial, then the moved "
+           "joints and the distance to the target over time (seed 0, the first 4 of 20 trials).",
            WBM_TAB6_7),
     Figure(WBM, "Fig. 10", "HRL agents for whole-body manipulation",
            "end-effector paths from 2.5 m, pre-trained levels vs from scratch",

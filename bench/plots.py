@@ -292,6 +292,51 @@ def trajectory_plots(runs: pd.DataFrame, out_dir: Path) -> list[Path]:
     return written
 
 
+# the arm joints a KELO trace keeps (the ones the manipulation policies move), as it names them
+TRACED_JOINTS = {"q1": "joint 1", "q2": "joint 2", "q4": "joint 4"}
+SUCCESS_RADIUS = 0.035   # Table VII's success (m), dotted on the distance panels
+
+
+def joint_plots(runs: pd.DataFrame, out_dir: Path, episodes: int = 4) -> list[Path]:
+    """WBM Fig. 9: the moved joints' positions and the end effector's distance to the target over
+    time in the final evaluation, one column per task of an experiment (position vs velocity
+    control side by side), its first algorithm's lowest seed, its first `episodes` trials."""
+    written = []
+    traced = runs[[(Path(d) / TRAJECTORIES).exists() for d in runs.run_dir]] if len(runs) else runs
+    for experiment, group in traced.groupby("experiment"):
+        columns = {}
+        for task, of_task in group.groupby("task"):
+            run = of_task.sort_values(["algo", "seed"]).iloc[0]
+            paths = read_table(Path(run.run_dir) / TRAJECTORIES)
+            if paths is not None and set(TRACED_JOINTS) <= set(paths.columns):
+                columns[task] = (run, paths[paths.episode < episodes])
+        if not columns:
+            continue
+        rows = [*TRACED_JOINTS, "distance"]
+        fig = Figure(figsize=(5 * len(columns), 2.2 * len(rows)))
+        axes = fig.subplots(len(rows), len(columns), squeeze=False, sharex="col")
+        for col, (task, (run, paths)) in enumerate(columns.items()):
+            for episode, path in paths.groupby("episode"):
+                distance = np.linalg.norm(path[["ee_x", "ee_y", "ee_z"]].to_numpy()
+                                          - path[["goal_x", "goal_y", "goal_z"]].to_numpy(), axis=1)
+                for ax, row in zip(axes[:, col], rows):
+                    ax.plot(path.time, distance if row == "distance" else path[row],
+                            linewidth=1, label=f"trial {episode}")
+            axes[0, col].set_title(f"{task}: {run.algo} (seed {run.seed})", fontsize=9)
+            for ax, row in zip(axes[:, col], rows):
+                ax.set_ylabel(TRACED_JOINTS.get(row, "EE to target (m)") +
+                              (" (rad)" if row in TRACED_JOINTS else ""), fontsize=8)
+                ax.grid(alpha=0.3)
+            axes[-1, col].axhline(SUCCESS_RADIUS, color="0.4", linestyle=":", linewidth=0.8)
+            axes[-1, col].set_xlabel("time (s)")
+            axes[0, col].legend(fontsize=7)
+        fig.suptitle(f"{experiment}: the moved joints and the distance to the target over time, "
+                     "final evaluation (Table VII's 0.035 m dotted)", fontsize=9)
+        fig.tight_layout()
+        written.append(_save(fig, out_dir / experiment / "joint_positions.png"))
+    return written
+
+
 # the levels of the whole-body thesis's HRL agents, as `algos.hierarchical` logs their returns
 LEVEL_RETURNS = {"high_return": "high level", "nav_return": "navigation level",
                  "man_return": "manipulation level"}
@@ -428,7 +473,8 @@ def main(argv=None) -> int:
         return 2
     parser.writable(args.out, "--out")
     written = (learning_curves(runs, args.out) + paper_bars(runs, args.out)
-               + trajectory_plots(runs, args.out) + level_returns(runs, args.out)
+               + trajectory_plots(runs, args.out) + joint_plots(runs, args.out)
+               + level_returns(runs, args.out)
                + tip_paths(runs, args.out)
                + assembly_plots(runs, args.out)
                + workspace_map(args.out) + optimal_path_renders(args.out))

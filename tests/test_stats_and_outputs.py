@@ -256,3 +256,23 @@ def test_level_returns_interpolate_each_seeds_logged_points(records, tmp_path):
     written = plots.level_returns(load_runs(records), tmp_path, points=4)
     assert [p.name for p in written] == ["ur10_reach_level_returns.png"]   # dqn only: random
     assert written[0].read_bytes()[:4] == b"\x89PNG"                          # logs no levels
+
+
+def test_joint_plots_set_each_control_mode_beside_the_other(records, tmp_path):
+    """WBM Fig. 9 from the KELO trace's `time` and joint columns: one figure per experiment, a
+    column per task; records without a joint trace draw nothing."""
+    from bench.stats import load_runs
+    assert plots.joint_plots(load_runs(records), tmp_path) == []
+    _write_run(records, "ur10/reach_fixed", "dqn", 0, 3.0)
+    time = np.arange(1, 6) * 0.05
+    for task in ("ur10/reach", "ur10/reach_fixed"):
+        run = records / "ur10_tab4_5" / task / "dqn" / "seed_0"
+        pd.DataFrame({"episode": [0] * 5, "case": [""] * 5, "step": range(5, 30, 5),
+                      "base_x": 0.0, "base_y": 0.0, "ee_x": 0.7, "ee_y": 0.0, "ee_z": 0.6,
+                      "goal_x": 0.8, "goal_y": 0.1, "goal_z": 0.437, "time": time,
+                      "q1": time, "q2": -time, "q4": -2 + time}).to_csv(run / "trajectories.csv",
+                                                                        index=False)
+    written = plots.joint_plots(load_runs(records), tmp_path)
+    assert [p.relative_to(tmp_path).as_posix() for p in written] == [
+        "ur10_tab4_5/joint_positions.png"]
+    assert written[0].read_bytes()[:4] == b"\x89PNG"
