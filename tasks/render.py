@@ -37,6 +37,22 @@ def open_renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
             "(software), or fewer parallel jobs if memory is short; rerun the same command to "
             "resume from the last checkpoint") from None
 
+
+_gl_checked = False
+
+
+def check_gl() -> None:
+    """Open and close one tiny renderer, once per process: a GL backend that cannot render fails
+    here, when a task is built (and so when a run is checked), not at its first frame. Cheap
+    beside the renderers themselves (~0.2 s against ~1 s each on a PSL scene under llvmpipe,
+    which mostly uploads the scene's meshes and textures)."""
+    global _gl_checked
+    if not _gl_checked:
+        open_renderer(mujoco.MjModel.from_xml_string(
+            "<mujoco><worldbody><geom size='.1'/></worldbody></mujoco>"), 16).close()
+        _gl_checked = True
+
+
 # Scene flags `fast` turns off at render time (mjtRndFlag names, as dm_control's
 # render_flag_overrides takes them).
 FAST_RENDER_FLAGS = {"shadow": False, "reflection": False, "fog": False, "haze": False}
@@ -64,7 +80,9 @@ class Cameras:
     """RGB (and optionally metric depth and per-body instance segmentation) from a model's named
     cameras, through one `mujoco.Renderer` per channel, with each camera's intrinsics and pose
     for projecting depth to a point cloud. Images come upright (MuJoCo's Python renderer flips
-    OpenGL's bottom-up rows).
+    OpenGL's bottom-up rows). A channel's renderer opens at its first image: an env built only
+    to read its specs (a run's check) opens none, and PSL's Sequencing, which reads depth and
+    segmentation from one pass, never opens the other two.
 
     Under `fast`, a camera mounted on a robot (a wrist camera) does not draw the visual meshes of
     the links it sits on: they are behind it. On robosuite's Panda these are 160k of the scene's
@@ -81,19 +99,28 @@ class Cameras:
         self.size, self.profile = size, profile
         self.ids = {name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name)
                     for name in names}
-        self._rgb = open_renderer(model, size)
-        self._depth = self._segmentation = None
-        if depth:
-            self._depth = open_renderer(model, size)
-            self._depth.enable_depth_rendering()
-        if segmentation:
-            self._segmentation = open_renderer(model, size)
-            self._segmentation.enable_segmentation_rendering()
+        self.channels = {"rgb", *(["depth"] if depth else []),
+                         *(["segmentation"] if segmentation else [])}
+        self._renderers: dict[str, mujoco.Renderer] = {}
+        check_gl()
         self._options = {name: mujoco.MjvOption() for name in names}
         if profile == "fast":
             self._hide_own_links(model)
         self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1
-        atexit.register(self.close)   # free the GL contexts while EGL is still loaded
+
+    def _renderer(self, channel: str) -> mujoco.Renderer:
+        if channel not in self._renderers:
+            if channel not in self.channels:
+                raise ValueError(f"these cameras were built without {channel}")
+            renderer = open_renderer(self.model, self.size)
+            if channel == "depth":
+                renderer.enable_depth_rendering()
+            elif channel == "segmentation":
+                renderer.enable_segmentation_rendering()
+            if not self._renderers:
+                atexit.register(self.close)   # free the GL contexts while EGL is still loaded
+            self._renderers[channel] = renderer
+        return self._renderers[channel]
 
     HIDDEN_GROUP = 5   # a geom group no suite uses; cameras other than the hiding one show it
 
@@ -123,15 +150,15 @@ class Cameras:
 
     def rgb(self, name) -> np.ndarray:
         """uint8 (3, size, size)."""
-        return np.ascontiguousarray(self._draw(self._rgb, name).transpose(2, 0, 1))
+        return np.ascontiguousarray(self._draw(self._renderer("rgb"), name).transpose(2, 0, 1))
 
     def depth(self, name) -> np.ndarray:
         """float32 (1, size, size): distance along the optical axis, in metres."""
-        return self._draw(self._depth, name)[None].astype(np.float32)
+        return self._draw(self._renderer("depth"), name)[None].astype(np.float32)
 
     def segmentation(self, name) -> np.ndarray:
         """int64 (1, size, size): the id of the body whose geom covers the pixel (-1: none)."""
-        geom = self._draw(self._segmentation, name)
+        geom = self._draw(self._renderer("segmentation"), name)
         ids = np.where(geom[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, geom[..., 0], -1)
         return self.geom_body[ids][None].astype(np.int64)
 
@@ -139,7 +166,7 @@ class Cameras:
         """`depth(name)` and `segmentation(name)` from one pass: MuJoCo's depth pass already draws
         flat segment colours, so one render and one read give both. `per="geom"` gives geom ids
         instead of body ids (parts of a body: a door's handle)."""
-        renderer = self._depth
+        renderer = self._renderer("depth")
         renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
         scene, context = renderer.scene, renderer._mjr_context
         scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = True
@@ -188,10 +215,9 @@ class Cameras:
         return pose
 
     def close(self) -> None:
-        for renderer in (self._rgb, self._depth, self._segmentation):
-            if renderer is not None:
-                renderer.close()
-        self._rgb = self._depth = self._segmentation = None
+        for renderer in self._renderers.values():
+            renderer.close()
+        self._renderers.clear()
         atexit.unregister(self.close)   # the exit hook holds this object (and its model) alive
 
 

@@ -207,3 +207,23 @@ def test_red_cube_position_from_two_calibrated_views(seed):
     assert on_cube(scene) > 50 and on_cube(without_cube) == 0
     fingers = [env.scene.data.xpos[env.body_names.index(n)] for n in robot if "finger" in n]
     assert min(np.linalg.norm(scene - f, axis=1).min() for f in fingers) > 0.02   # the robot is out
+
+
+def test_cameras_open_a_channels_renderer_at_its_first_image_and_only_for_channels_built():
+    import mujoco
+
+    from tasks.render import Cameras
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><camera name='c' pos='0 0 1'/><geom size='.1'/></worldbody></mujoco>")
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    cameras = Cameras(model, data, ["c"], 16, "fast", depth=True)
+    assert cameras._renderers == {}   # an env built to read its specs renders nothing
+    depth, segmentation = cameras.depth_and_segmentation("c")
+    assert set(cameras._renderers) == {"depth"}   # Sequencing's one pass: one renderer
+    assert abs(depth.min() - 0.9) < 0.01 and segmentation[0, 8, 8] == 0   # the sphere, 0.9 m off
+    assert cameras.rgb("c").shape == (3, 16, 16) and set(cameras._renderers) == {"depth", "rgb"}
+    with pytest.raises(ValueError, match="without segmentation"):
+        cameras.segmentation("c")
+    cameras.close()
+    assert cameras._renderers == {}
