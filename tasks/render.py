@@ -103,6 +103,10 @@ class Cameras:
                          *(["segmentation"] if segmentation else [])}
         self._renderers: dict[str, mujoco.Renderer] = {}
         check_gl()
+        # The exit hook frees the GL contexts while EGL is still loaded, and holds this object
+        # alive until close(): renderers freed by the garbage collector have hung a run.
+        atexit.register(self.close)
+        self._hooked = True
         self._options = {name: mujoco.MjvOption() for name in names}
         if profile == "fast":
             self._hide_own_links(model)
@@ -117,8 +121,9 @@ class Cameras:
                 renderer.enable_depth_rendering()
             elif channel == "segmentation":
                 renderer.enable_segmentation_rendering()
-            if not self._renderers:
-                atexit.register(self.close)   # free the GL contexts while EGL is still loaded
+            if not self._hooked:   # drawing again after close()
+                atexit.register(self.close)
+                self._hooked = True
             self._renderers[channel] = renderer
         return self._renderers[channel]
 
@@ -219,6 +224,7 @@ class Cameras:
             renderer.close()
         self._renderers.clear()
         atexit.unregister(self.close)   # the exit hook holds this object (and its model) alive
+        self._hooked = False
 
 
 def descends(model, body: int, ancestor: int) -> bool:
