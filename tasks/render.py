@@ -11,6 +11,7 @@ either profile (though not the same pixels: train and evaluate under one profile
 from __future__ import annotations
 
 import atexit
+import functools
 import os
 
 import mujoco
@@ -38,19 +39,14 @@ def open_renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
             "resume from the last checkpoint") from None
 
 
-_gl_checked = False
-
-
+@functools.cache   # once per process; a failed probe raises, is not cached, and is tried again
 def check_gl() -> None:
-    """Open and close one tiny renderer, once per process: a GL backend that cannot render fails
-    here, when a task is built (and so when a run is checked), not at its first frame. Cheap
-    beside the renderers themselves (~0.2 s against ~1 s each on a PSL scene under llvmpipe,
-    which mostly uploads the scene's meshes and textures)."""
-    global _gl_checked
-    if not _gl_checked:
-        open_renderer(mujoco.MjModel.from_xml_string(
-            "<mujoco><worldbody><geom size='.1'/></worldbody></mujoco>"), 16).close()
-        _gl_checked = True
+    """Open and close one tiny renderer: a GL backend that cannot render fails here, when a task
+    is built (and so when a run is checked), not at its first frame. Cheap beside the renderers
+    themselves (~0.2 s against ~1 s each on a PSL scene under llvmpipe, which mostly uploads the
+    scene's meshes and textures)."""
+    open_renderer(mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><geom size='.1'/></worldbody></mujoco>"), 16).close()
 
 
 # Scene flags `fast` turns off at render time (mjtRndFlag names, as dm_control's
@@ -106,7 +102,6 @@ class Cameras:
         # The exit hook frees the GL contexts while EGL is still loaded, and holds this object
         # alive until close(): renderers freed by the garbage collector have hung a run.
         atexit.register(self.close)
-        self._hooked = True
         self._options = {name: mujoco.MjvOption() for name in names}
         if profile == "fast":
             self._hide_own_links(model)
@@ -121,9 +116,9 @@ class Cameras:
                 renderer.enable_depth_rendering()
             elif channel == "segmentation":
                 renderer.enable_segmentation_rendering()
-            if not self._hooked:   # drawing again after close()
+            if not self._renderers:   # the hook once, also when drawing again after close()
+                atexit.unregister(self.close)
                 atexit.register(self.close)
-                self._hooked = True
             self._renderers[channel] = renderer
         return self._renderers[channel]
 
@@ -224,7 +219,6 @@ class Cameras:
             renderer.close()
         self._renderers.clear()
         atexit.unregister(self.close)   # the exit hook holds this object (and its model) alive
-        self._hooked = False
 
 
 def descends(model, body: int, ancestor: int) -> bool:

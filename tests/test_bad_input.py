@@ -188,7 +188,7 @@ def test_a_renderer_that_cannot_open_names_the_gl_backend_and_what_to_try(monkey
         raise RuntimeError("gladLoadGL error\nmore detail")
 
     monkeypatch.setattr(render.mujoco, "Renderer", no_context)
-    monkeypatch.setattr(render, "_gl_checked", False)   # an earlier test here may have probed GL
+    render.check_gl.cache_clear()   # an earlier test in this process may have probed GL
     monkeypatch.setenv("MUJOCO_GL", "egl")
     model = mujoco.MjModel.from_xml_string(
         "<mujoco><worldbody><camera name='c'/><geom size='.1'/></worldbody></mujoco>")
@@ -207,7 +207,7 @@ def test_a_renderer_that_cannot_open_before_a_run_is_one_line(monkeypatch, tmp_p
         raise RuntimeError("gladLoadGL error")
 
     monkeypatch.setattr(render.mujoco, "Renderer", no_context)   # run_cli forks this process
-    monkeypatch.setattr(render, "_gl_checked", False)
+    render.check_gl.cache_clear()
     result = run_cli("bench.train", "task=obstructed/push", "task.obs=wrist+fixed",
                      "task.image_size=48", "algo=drqv2", "budget=smoke",
                      f"hydra.run.dir={tmp_path / 'run'}")
