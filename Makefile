@@ -32,7 +32,7 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(VENV)/bin/ruff check .
-	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS)
+	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1
 
 # Regenerate every committed result from the committed records (no training).
 leaderboard: $(STAMP)

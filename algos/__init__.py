@@ -13,13 +13,15 @@ A module (registered in `ALGOS`) exposes what the runner and the config check us
     PRETRAINED = {role: task}   optional: the finished runs it needs (`algo.<role>`: run folder)
                                 and the task each must have trained on.
 The `Algorithm` it builds: `act`, `update`, `state_dict` / `load_state_dict`, and the class
-fields `frames_per_batch`, `updates`, `learns` (below). On-policy vs off-policy, replay,
+fields `frames_per_batch`, `updates`, `learns`, `resolved` (below). On-policy vs off-policy, replay,
 schedules: all the algorithm's business, not the runner's.
 """
 from __future__ import annotations
 
 import importlib
 import math
+from collections.abc import Mapping
+from types import MappingProxyType
 
 import torch
 from tensordict import TensorDictBase
@@ -45,6 +47,9 @@ class Algorithm:
     frames_per_batch: int = 1
     updates: int = 0           # learner updates so far (gradient steps, or table updates)
     learns: bool = True        # False for a scripted policy: its record is one evaluation
+    # settings its config leaves to the machine ("auto"), as chosen here: the run's summary keeps
+    # them, since the same config can run differently elsewhere (DrQ-v2's precision)
+    resolved: Mapping[str, str] = MappingProxyType({})
 
     def act(self, td: TensorDictBase, explore: bool) -> TensorDictBase:
         raise NotImplementedError
@@ -119,12 +124,36 @@ class TanhGaussian:
         even the order of the ops is its own: it fixes the order gradients are summed in)."""
         pre_tanh = loc + torch.empty_like(loc).normal_() * scale
         action = self._onto_bounds(safetanh_noeps(pre_tanh))
+        return action, self._draw_log_prob(pre_tanh, loc, scale)
+
+    def draw_log_prob(self, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
+        """The log-probability of `sample`'s draw (the same draw), without the action."""
+        pre_tanh = loc + torch.empty_like(loc).normal_() * scale
+        return self._draw_log_prob(pre_tanh, loc, scale)
+
+    def _draw_log_prob(self, pre_tanh, loc, scale) -> torch.Tensor:
         log_prob = (-((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
                     - math.log(math.sqrt(2 * math.pi))).sum(-1)
+        return log_prob - self._log_det(pre_tanh).sum(-1)
+
+    def log_prob(self, loc: torch.Tensor, scale: torch.Tensor,
+                 action: torch.Tensor) -> torch.Tensor:
+        """The log-probability of a given action (`log_prob`: the bounds' map and the safe tanh
+        inverted, the transforms' log-determinant subtracted, then the Normal's density). The
+        action carries no gradient, so the inverse is its ops without their autograd Function."""
+        squashed = action if self.squash is None else (action - self.squash[0]) / self.squash[1]
+        limit = 1.0 - torch.finfo(squashed.dtype).resolution
+        pre_tanh = squashed.clamp(-limit, limit).atanh()
+        return (0.0 - self._log_det(pre_tanh).sum(-1)) + (
+            -((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
+            - math.log(math.sqrt(2 * math.pi))).sum(-1)
+
+    def _log_det(self, pre_tanh: torch.Tensor) -> torch.Tensor:
+        """log |d action / d pre_tanh| per dimension: the tanh's, then the bounds' map."""
         log_det = 2.0 * (math.log(2.0) - pre_tanh - torch.nn.functional.softplus(-2.0 * pre_tanh))
         if self.squash is not None:
             log_det = log_det + self.squash[1].abs().log().expand(log_det.shape)
-        return action, log_prob - log_det.sum(-1)
+        return log_det
 
     def mode(self, loc: torch.Tensor) -> torch.Tensor:
         """The squashed mean (`deterministic_sample`)."""

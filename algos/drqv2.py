@@ -3,9 +3,10 @@
 A 4-layer, 32-channel conv encoder (trained by the critic only), LayerNorm+tanh trunks of 50
 features, 1024-unit actor and twin critic; random-shift augmentation (pad 4); n-step returns;
 truncated-normal exploration whose stddev follows a `linear(init, final, N)` schedule; uniform
-random actions for the first `num_expl_steps`. The official code is fp32 on a GPU; on CPU the
-update runs under bf16 autocast (conf/algo/drqv2.yaml `precision`), channels-last, with an
-integer-shift augmentation that equals the official bilinear one for integer shifts.
+random actions for the first `num_expl_steps`. The official code is fp32 on a GPU; here the
+update runs channels-last, with an integer-shift augmentation that equals the official bilinear
+one for integer shifts, under bf16 autocast where the hardware has bf16 kernels (`precision:
+auto`, conf/algo/drqv2.yaml; the run's summary.json says which it used).
 
 Replay stores each frame once, on disk (numpy memmap under the run directory): a 750k-transition
 PSL buffer is 16 GB of frames, 48 GB if every stacked copy were kept. TorchRL's replay buffers
@@ -45,6 +46,9 @@ def stddev_schedule(spec: str | float, step: int) -> float:
     return (1.0 - mix) * init + mix * final
 
 
+PRECISIONS = ("auto", "bf16", "fp32")
+
+
 def check(cfg) -> None:
     """The exploration schedule is read at the first update: a typo must not wait for it."""
     try:
@@ -52,6 +56,21 @@ def check(cfg) -> None:
     except (ValueError, ZeroDivisionError):
         raise AlgoConfigError(f"algo.stddev_schedule must be a number or linear(init,final,steps)"
                               f", got {cfg['stddev_schedule']!r}") from None
+    if cfg["precision"] not in PRECISIONS:
+        raise AlgoConfigError(f"algo.precision must be one of {', '.join(PRECISIONS)}, got "
+                              f"{cfg['precision']!r}")
+
+
+def native_bf16(device: torch.device) -> bool:
+    """Whether bf16 has hardware kernels here: a GPU that supports it, or a CPU whose oneDNN has
+    bf16 ones (AVX512-BF16 or AMX). On an AVX2-only CPU (AMD EPYC here) bf16 convolutions are
+    emulated: a batch-256 update took 20.5 s in bf16 against 2.9 s in fp32 on one thread."""
+    if device.type == "cuda":
+        return torch.cuda.is_bf16_supported()
+    try:   # the only query torch offers for it (private, hence the fallback)
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
 
 
 def random_shift(images: torch.Tensor, pad: int) -> torch.Tensor:
@@ -352,7 +371,11 @@ class DrQV2(Algorithm):
                            for name, net in (("encoder", self.encoder), ("actor", self.actor),
                                              ("critic", self.critic))}
 
-        self.autocast_dtype = {"bf16": torch.bfloat16, "fp32": None}[cfg["precision"]]
+        precision = cfg["precision"]
+        if precision == "auto":
+            precision = "bf16" if native_bf16(self.device) else "fp32"
+        self.autocast_dtype = {"bf16": torch.bfloat16, "fp32": None}[precision]
+        self.resolved = {"precision": precision, "device": self.device.type}
         self.batch_size, self.pad = int(cfg["batch_size"]), int(cfg["augment_pad"])
         self.gamma, self.tau = float(cfg["gamma"]), float(cfg["critic_target_tau"])
         self.update_every, self.stddev_clip = (int(cfg["update_every_steps"]),

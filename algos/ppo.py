@@ -17,6 +17,13 @@ value loss of the more pessimistic of the clipped and unclipped predictions), `v
 rate falls linearly to 0 over that many env steps) and `reward_norm` (rewards divided by the
 running standard deviation of the discounted return, then clipped to +-10, as gymnasium's
 NormalizeReward and TransformReward do in CleanRL's env), with Adam's `adam_eps` 1e-5.
+
+The loss is TorchRL's ClipPPOLoss, which holds the parameters (and the checkpoint's layout), but
+its terms are computed on plain tensors (`losses`): through ClipPPOLoss a minibatch of 64 cost
+~7 ms of TensorDict machinery (functional parameter swaps, distribution objects, keyed lookups)
+around ~0.1 ms of arithmetic. The ops are its ops in its order, draws included (the Monte-Carlo
+entropy of the tanh head), so a seeded run gives the numbers it gave; tests/test_ppo.py holds the
+two side by side.
 """
 from __future__ import annotations
 
@@ -34,6 +41,11 @@ from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.value import GAE
 
 from algos import Algorithm, TanhGaussian
+
+# What a minibatch of the loss reads, from the collected batch and GAE's outputs
+LOSS_KEYS = ("observation", "action", "action_log_prob", "advantage", "value_target",
+             "state_value")
+ADVANTAGE_EPS = torch.finfo(torch.float).resolution   # ClipPPOLoss's floor on the advantage std
 
 
 class _CategoricalFromLogits(torch.distributions.Categorical):
@@ -129,7 +141,8 @@ class PPO(Algorithm):
         self.discrete = isinstance(action_spec, Categorical)
         self.tanh = (TanhGaussian(action_spec)
                      if not self.discrete and cfg["policy_output"] == "tanh" else None)
-        critic = ValueOperator(_mlp(cfg, obs_dim, 1, output_gain=1.0), in_keys=["observation"])
+        self.value_net = _mlp(cfg, obs_dim, 1, output_gain=1.0)
+        critic = ValueOperator(self.value_net, in_keys=["observation"])
         self.advantage = GAE(gamma=float(cfg["gamma"]), lmbda=float(cfg["gae_lambda"]),
                              value_network=critic, average_gae=False)
         self.loss = ClipPPOLoss(self.actor, critic, clip_epsilon=float(cfg["clip_epsilon"]),
@@ -137,8 +150,10 @@ class PPO(Algorithm):
                                 critic_coeff=float(cfg["value_coeff"]), loss_critic_type="l2",
                                 normalize_advantage=True, clip_value=cfg.get("clip_value"))
         self.lr = float(cfg["lr"])
-        self.optimizer = torch.optim.Adam(self.loss.parameters(), lr=self.lr,
-                                          eps=float(cfg.get("adam_eps", 1e-8)))
+        self.parameters = list(self.loss.parameters())
+        # foreach: one fused call per step over all tensors; the same numbers as the loop
+        self.optimizer = torch.optim.Adam(self.parameters, lr=self.lr,
+                                          eps=float(cfg.get("adam_eps", 1e-8)), foreach=True)
         self.anneal_lr_steps = cfg.get("anneal_lr_steps")
         self.gamma = float(cfg["gamma"])
         # the discounted return of each env so far, and its running spread (reward_norm)
@@ -193,15 +208,15 @@ class PPO(Algorithm):
         self.env_steps += batch.numel()
         with torch.no_grad():
             self.advantage(batch)                   # time-ordered batch: GAE over its episodes
-        flat = batch.reshape(-1)
+        data = {key: batch.get(key).flatten(0, batch.ndim - 1) for key in LOSS_KEYS}
         metrics = {}
         for _ in range(self.epochs):
-            for index in torch.randperm(flat.numel()).split(self.minibatch_size):
-                losses = self.loss(flat[index])
+            for index in torch.randperm(batch.numel()).split(self.minibatch_size):
+                losses = self.losses({key: value[index] for key, value in data.items()})
                 loss = losses["loss_objective"] + losses["loss_critic"] + losses["loss_entropy"]
                 self.optimizer.zero_grad()
                 loss.backward()
-                torch.nn.utils.clip_grad_norm_(self.loss.parameters(), self.max_grad_norm)
+                torch.nn.utils.clip_grad_norm_(self.parameters, self.max_grad_norm)
                 self.optimizer.step()
                 self.updates += 1
                 metrics = {k: float(losses[k].detach()) for k in
@@ -210,6 +225,45 @@ class PPO(Algorithm):
         if self.obs_norm is not None:
             self.obs_norm.update(raw)
         return metrics
+
+    def losses(self, minibatch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        """ClipPPOLoss's terms on a minibatch (`LOSS_KEYS`), in its order: the advantage
+        standardised over the minibatch; the clipped surrogate of the ratio of the current to the
+        acting policy; the entropy (analytic, or from one reparameterised draw for the tanh head,
+        which has no closed form); the critic's squared error to GAE's value target (the more
+        pessimistic of the clipped and unclipped predictions with `clip_value`). Each is its
+        minibatch mean; the coefficients and clip bounds are ClipPPOLoss's own buffers."""
+        loss = self.loss
+        advantage = minibatch["advantage"]
+        advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(ADVANTAGE_EPS)
+        head = self.policy_net(minibatch["observation"])
+        if self.tanh is not None:
+            dist = None
+            log_prob = self.tanh.log_prob(*head, minibatch["action"])
+        else:
+            dist = _CategoricalFromLogits(head) if self.discrete else IndependentNormal(*head)
+            log_prob = dist.log_prob(minibatch["action"])
+        log_weight = (log_prob - minibatch["action_log_prob"]).unsqueeze(-1)
+        gain1 = log_weight.exp() * advantage
+        gain2 = log_weight.clamp(*loss._clip_bounds).exp() * advantage
+        gain = torch.stack([gain1, gain2], -1).min(dim=-1).values
+        if dist is None:
+            loc, scale = head
+            entropy = -self.tanh.draw_log_prob(loc.unsqueeze(0), scale.unsqueeze(0)).mean(0)
+        else:
+            entropy = dist.entropy()
+        entropy = entropy.unsqueeze(-1)
+        value = self.value_net(minibatch["observation"])
+        target = minibatch["value_target"]
+        loss_value = torch.nn.functional.mse_loss(target, value, reduction="none")
+        if loss.clip_value is not None:
+            old_value = minibatch["state_value"]
+            clipped = old_value + (value - old_value).clamp(-loss.clip_value, loss.clip_value)
+            loss_value = torch.maximum(loss_value, torch.nn.functional.mse_loss(
+                target, clipped, reduction="none"))
+        return {"loss_objective": (-gain).mean(), "entropy": entropy.detach().mean(),
+                "loss_entropy": (-loss.entropy_coeff * entropy).mean(),
+                "loss_critic": (loss.critic_coeff * loss_value).mean()}
 
     def _normalised_rewards(self, batch) -> torch.Tensor:
         """Rewards over the running std of the discounted return (the statistics of the batches

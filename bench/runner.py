@@ -315,7 +315,8 @@ def _train(cfg, record: RunRecord, counters: Counters, identity: dict, opened: l
                    arrival_metrics=list(info.arrival_metrics), arrived_if=info.arrived_if,
                    env_steps=counters.env_steps,
                    frames=counters.env_steps * info.action_repeat, episodes=counters.episodes,
-                   updates=counters.updates, wall_s=round(counters.wall_s, 3), **interrupted_by)
+                   updates=counters.updates, wall_s=round(counters.wall_s, 3), **interrupted_by,
+                   **({"resolved": dict(algo.resolved)} if algo.resolved else {}))
     record.flush_tables()
     record.write_summary(**summary)
     logger.close()

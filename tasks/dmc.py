@@ -121,8 +121,12 @@ def info(cfg: dict) -> TaskInfo:
 def make(cfg, seed: int, evaluation: bool = False):
     cfg = plain(cfg)
     domain, task = TASKS[cfg["name"]]
-    env = ActionRepeat(suite.load(domain, task, task_kwargs={"random": seed}),
-                       int(cfg["action_repeat"]))
+    control_env = suite.load(domain, task, task_kwargs={"random": seed})
+    # dm_control sets an episode's length in seconds when it builds the env and checks a step
+    # count against it: setting the count makes `max_episode_steps` the length in training as in
+    # evaluation (by default the suite's own: 1000 simulator steps; lqr's are unbounded)
+    control_env._step_limit = float(int(cfg["max_episode_steps"]) * int(cfg["action_repeat"]))
+    env = ActionRepeat(control_env, int(cfg["action_repeat"]))
     if cfg["obs"] == "fixed":
         # Model-side settings must precede the first render, which creates the GL context.
         render.apply_to_model(env.physics.model.ptr, cfg["render"], int(cfg["image_size"]))

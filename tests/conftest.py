@@ -83,6 +83,15 @@ def run_cli(module: str, *args, timeout=600, cwd=ROOT) -> subprocess.CompletedPr
 def pytest_configure(config):
     config.addinivalue_line("markers", "forked: run each test in a fork of the test process, so "
                                        "that what it leaks dies with the fork")
+    config.addinivalue_line("markers", "slow: among the longest tests (~20 s and more); they "
+                                       "start first")
+
+
+def pytest_collection_modifyitems(config, items):
+    """The longest tests first. pytest-xdist hands tests out in collection order (one at a time:
+    the Makefile's --maxschedchunk=1), so they spread over the workers from the start instead of
+    one of them ending the suite alone while the other cores idle."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is None)   # stable: else as is
 
 
 @pytest.hookimpl(tryfirst=True)

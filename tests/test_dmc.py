@@ -95,3 +95,15 @@ def test_resume_mid_episode_replays_the_same_steps(obs):
 
 def test_has_no_success_notion():
     assert not tasks.info(dmc()).has_success
+
+
+@pytest.mark.parametrize("steps,repeat", [(500, 2), (30, 2), (40, 1)])
+def test_an_episode_lasts_max_episode_steps_in_training_too(steps, repeat):
+    """task.max_episode_steps agent steps, then truncated (not terminated); 500 x 2 is the
+    suite's own 1000 simulator steps."""
+    env = tasks.make(dmc(f"task.max_episode_steps={steps}", f"task.action_repeat={repeat}"),
+                     seed=0)
+    rollout = env.rollout(steps + 5, break_when_any_done=True)
+    assert rollout.shape[0] == steps
+    assert rollout["next", "truncated"][-1] and not rollout["next", "terminated"].any()
+    assert not rollout["next", "done"][:-1].any()

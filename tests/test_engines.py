@@ -34,6 +34,7 @@ def _sweep_in_a_fresh_interpreter(launcher: str, sweep: Path, *extra: str):
         capture_output=True, text=True, timeout=600, check=False)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("launcher,module,extra,options", [
     ("ray", "hydra_plugins.hydra_ray_launcher", "ray",
      ["+hydra.launcher.ray.init.num_cpus=2", "+hydra.launcher.ray.init.include_dashboard=false"]),

@@ -57,6 +57,7 @@ def test_restored_physics_steps_bit_exactly():
         assert np.array_equal(saved.qvel, restored.qvel)
 
 
+@pytest.mark.slow
 def test_killed_run_resumes_to_the_same_eval_csv(tmp_path):
     """SIGKILL once a checkpoint after the first evaluation is on disk, mid-episode (episodes are
     1000 steps) and before learning starts, then resume: the same eval.csv and train.csv as an

@@ -4,6 +4,7 @@ import ast
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from tests.conftest import ROOT, run_cli
 
@@ -36,6 +37,7 @@ def test_perf_reaches_ours_only_through_the_seams():
     assert not internals
 
 
+@pytest.mark.slow
 def test_perf_quick_writes_csv_and_markdown(tmp_path):
     result = run_cli("bench.perf", "--quick", "--out", str(tmp_path), timeout=600)
     assert result.returncode == 0, result.stderr[-2000:]

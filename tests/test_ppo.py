@@ -1,9 +1,11 @@
 """PPO's input standardisation and reward clipping (algos/ppo.py)."""
+import pytest
 import torch
 from tensordict import TensorDict
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 
 import algos
+import algos.ppo as ppo_module
 from algos.ppo import RunningNorm
 from tests.conftest import compose_cfg
 
@@ -155,3 +157,51 @@ def test_the_learning_rate_falls_linearly_to_zero_over_the_run():
         ppo.update(_continuous_batch())
         lrs.append(ppo.optimizer.param_groups[0]["lr"])
     assert lrs == [3e-4 * f for f in (1.0, 0.75, 0.5, 0.25)]
+
+
+# --- the loss written out on tensors (algos/ppo.py: PPO.losses) --------------------------------
+LOSS_CASES = {
+    "tanh, bounds (-1, 1)": ("algo=ppo", Bounded(-1.0, 1.0, shape=(2,))),
+    "tanh, other bounds, entropy bonus": ("algo=ppo", Bounded(-0.5, 2.0, shape=(2,)),
+                                          "algo.entropy_coeff=0.01"),
+    "linear": ("algo=ppo_linear", Bounded(-1.0, 1.0, shape=(2,)), "algo.entropy_coeff=0.01"),
+    "cleanrl (state-independent scale, value clipping)": ("algo=ppo_cleanrl",
+                                                          Bounded(-1.0, 1.0, shape=(2,))),
+    "discrete": ("algo=ppo", Categorical(4, shape=(), dtype=torch.int64),
+                 "algo.entropy_coeff=0.01"),
+}
+
+
+@pytest.mark.parametrize("case", list(LOSS_CASES))
+def test_the_loss_is_torchrls_clipppoloss_to_the_last_bit(case):
+    """PPO.losses against ClipPPOLoss on one minibatch of a trained-on batch, from the same random
+    state: every term and every gradient equal, not close."""
+    algo, action_spec, *overrides = LOSS_CASES[case]
+    cfg = compose_cfg("task=ur10/reach_continuous", algo, "algo.frames_per_batch=64",
+                      "algo.minibatch_size=32", "algo.epochs=2", "algo.clip_epsilon=0.1",
+                      *overrides)
+    torch.manual_seed(0)
+    ppo = algos.build(cfg.algo, Composite(observation=Unbounded(shape=(3,))), action_spec)
+    batch = _continuous_batch(done_at=(20, 63))
+    batch["next", "reward"] = torch.randn(64, 1)
+    acted = ppo.act(batch.exclude("next", "action", "action_log_prob").clone(), explore=True)
+    batch["action"], batch["action_log_prob"] = acted["action"], acted["action_log_prob"]
+    ppo.update(batch)                   # the policy moves off the acting one: ratios != 1, clips
+    with torch.no_grad():
+        ppo.advantage(batch)
+    index = torch.randperm(64)[:32]
+    results = []
+    for compute in (lambda: ppo.loss(batch[index]),
+                    lambda: ppo.losses({k: batch.get(k)[index] for k in ppo_module.LOSS_KEYS})):
+        torch.manual_seed(1)
+        losses = compute()
+        ppo.optimizer.zero_grad()
+        (losses["loss_objective"] + losses["loss_critic"] + losses["loss_entropy"]).backward()
+        results.append(({k: losses[k].detach() for k in ("loss_objective", "loss_critic",
+                                                         "loss_entropy", "entropy")},
+                        [p.grad.clone() for p in ppo.loss.parameters()]))
+    (reference, reference_grads), (ours, our_grads) = results
+    for key, value in reference.items():
+        assert torch.equal(ours[key], value), (key, ours[key], value)
+    assert all(torch.equal(a, b) for a, b in zip(our_grads, reference_grads, strict=True))
+    assert reference["loss_objective"] != 0 and any(g.abs().sum() > 0 for g in our_grads)

@@ -165,6 +165,7 @@ def test_a_planning_failure_never_crashes_a_run(tmp_path):
     assert float(values["stage_1_done"]) == 0.0   # per-stage success, one column per stage
 
 
+@pytest.mark.slow
 def test_same_seed_same_episode_and_resume_mid_episode_replays():
     env, saycan = make("robosuite/lift")
     first = episode(env, saycan)
@@ -224,6 +225,7 @@ def test_a_part_of_a_body_is_its_geoms_near_the_part_site():
     assert all(np.linalg.norm(env.scene.data.geom_xpos[g] - site) < 0.15 for g in part)
 
 
+@pytest.mark.slow
 def test_chaining_pretrained_policies_and_refusing_one_that_sees_other_inputs(tmp_path):
     """Table C.1's runner: PSL policies of finished runs act in the stages of a longer plan, and a
     policy trained on other inputs (or not under PSL, or too few of them) is one line, exit 2."""

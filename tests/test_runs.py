@@ -69,7 +69,9 @@ def train(run_dir: Path, *overrides, timeout=600):
                    timeout=timeout)
 
 
-@pytest.mark.parametrize("task,algo", PAIRS)
+@pytest.mark.parametrize("task,algo", [
+    pytest.param(task, algo, marks=pytest.mark.slow)
+    if "task.method=psl" in task or algo == "drqv2" else (task, algo) for task, algo in PAIRS])
 def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
     task, *extra = task.split()
     result = train(tmp_path / "run", f"task={task}", f"algo={algo}", "budget=smoke", *extra)
@@ -142,6 +144,11 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
 
 RESUMABLE = {
     **KILL_RUNS,   # what bench.reliability kills at random times
+    # ... but DrQ-v2 on 100-step episodes: its replay samples completed episodes only, so on DMC's
+    # 500-step ones learning starts late and the test took ~4 min (the same code runs)
+    "drqv2": [*(o for o in KILL_RUNS["drqv2"]
+                if not o.startswith(("budget.total_steps=", "budget.eval_every="))),
+              "task.max_episode_steps=100", "budget.total_steps=400", "budget.eval_every=100"],
     # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
     # and the Sequencing state come back from the checkpoint
     "psl_sac": ["task=metaworld/assembly", "task.method=psl", "task.obs=local_state",
@@ -157,6 +164,7 @@ RESUMABLE = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", list(RESUMABLE))
 def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     overrides = [*RESUMABLE[algo], "budget=smoke"]
@@ -189,6 +197,7 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     assert json.loads((killed / "summary.json").read_text())["updates"] > 0
 
 
+@pytest.mark.slow
 def test_a_checkpoint_write_that_fails_midway_leaves_the_previous_one_to_resume(tmp_path,
                                                                                monkeypatch):
     """Disk full while the fourth checkpoint (600 steps) is being written: the write stops
@@ -252,6 +261,7 @@ def test_interrupted_run_is_recorded_and_resumes(tmp_path):
     assert 0 < summary["env_steps"] < 200000
 
 
+@pytest.mark.slow
 def test_one_process_per_run_folder_and_a_killed_holder_does_not_block_its_resume(tmp_path):
     run = tmp_path / "run"
     overrides = ["algo=qlearning", "budget=smoke", "budget.total_steps=200000",
@@ -326,6 +336,7 @@ def test_an_experiment_names_its_runs_and_sets_its_budget():
     assert compose_cfg().name == "demo"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
 def test_vectorised_collection_steps_every_env(tmp_path, algo):
     extra = ["algo.frames_per_batch=400"] if algo == "ppo" else ["algo.learning_starts=400"]

@@ -24,6 +24,8 @@ sampling: episodes
 augment_pad: 4
 frame_stack: ${oc.select:task.frame_stack,3}
 action_repeat: ${oc.select:task.action_repeat,1}
-precision: bf16               # bf16 | fp32 autocast for the update (fp32 is the official code)
+# the update's autocast: auto (bf16 where the CPU or GPU has bf16 kernels, else fp32) | bf16 |
+# fp32 (the official code's)
+precision: auto
 device: auto                  # auto: cuda if available, else cpu
 replay_dir: .                 # used only when the runner gives no run directory

@@ -10,7 +10,8 @@ depth: false               # DMC cameras give RGB only (depth/segmentation: mani
 segmentation: false
 frame_stack: 3
 action_repeat: 2
-max_episode_steps: 500     # agent steps: 1000 simulator steps / action_repeat
+max_episode_steps: 500     # agent steps per episode, training and evaluation (the suite's 1000
+                           # simulator steps / action_repeat)
 metrics: []
 metric_goals: {return_mean: max}
 final_metric: return_mean
