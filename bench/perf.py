@@ -16,6 +16,7 @@ update, P2's bare scenes) is bench/baselines.py, imported only when a check runs
 from __future__ import annotations
 
 import os
+import platform
 import sys
 import tempfile
 import time
@@ -243,9 +244,11 @@ def p3_drqv2_row(updates: int, rounds: int) -> Row:
     import tasks
     from bench import baselines
     batch_size = 256
+    # 100-step episodes: the replay samples completed ones only (the official loader), and the
+    # rollout below completes two
     cfg = compose_config("task=dmc/cartpole_swingup", "task.obs=fixed", "algo=drqv2",
                          f"algo.batch_size={batch_size}", "algo.num_seed_frames=0",
-                         "algo.buffer_size=10000")
+                         "algo.buffer_size=10000", "task.max_episode_steps=100")
     env = tasks.make(cfg.task, seed=0)
     transitions = env.rollout(batch_size + 16, break_when_any_done=False)   # random actions
     with tempfile.TemporaryDirectory() as scratch:
@@ -264,15 +267,39 @@ def p3_drqv2_row(updates: int, rounds: int) -> Row:
         batch = (first["pixels"], first["action"], first["next", "reward"],
                  torch.ones(batch_size, 1), first["next", "pixels"])
         official = baselines.official_drqv2_update(batch, env.action_spec.shape[-1], device)
+        before = agent.updates
         official_rate, ours_rate = side_by_side(lambda: official(updates), ours_update, updates,
                                                 rounds)
+        if agent.updates - before < updates * rounds:   # a rate of calls that learnt nothing
+            raise RuntimeError(f"the DrQ-v2 row timed {agent.updates - before} updates where "
+                               f"{updates * rounds} were called")
     where = "cpu" if device.type == "cpu" else torch.cuda.get_device_name(device)
     return Row("P3", "dmc", "drqv2 update", f"batch {batch_size}, 84x84x9, "
                f"{torch.get_num_threads()} threads, {where}", "official data path fp32",
-               official_rate, "reprobench bf16", ours_rate, "updates/s", DRQV2_TARGET)
+               official_rate, f"reprobench {agent.resolved['precision']}", ours_rate,
+               "updates/s", DRQV2_TARGET)
 
 
 # --- report --------------------------------------------------------------------------------
+def cpu_model() -> str:
+    """The CPU's name as the kernel reports it (rates depend on it as much as on the code)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def cpu_capability() -> str:
+    """The vector ISA torch dispatches to here (AVX2, AVX512), and whether oneDNN has native
+    bf16 kernels: without them, DrQ-v2's bf16 update is emulated and several times slower."""
+    from algos.drqv2 import native_bf16
+    bf16 = "native bf16" if native_bf16(torch.device("cpu")) else "no native bf16"
+    return f"{torch.backends.cpu.get_cpu_capability()}, {bf16}"
+
+
 def to_frame(rows: list[Row]) -> pd.DataFrame:
     frame = pd.DataFrame([{**row.__dict__, "ratio": row.ratio} for row in rows])
     frame["target"] = frame.target.fillna(frame.check.map(TARGETS))
@@ -287,7 +314,8 @@ MARKDOWN_COLUMNS = ("check", "task", "item", "baseline", "rate", "ours", "rate",
 
 def to_markdown(frame: pd.DataFrame, quick: bool) -> str:
     lines = ["# bench.perf" + (" (--quick: short, noisy)" if quick else ""), "",
-             (f"Machine: {os.cpu_count()} CPUs, torch {torch.__version__}, "
+             (f"Machine: {os.cpu_count()} CPUs ({cpu_model()}, {cpu_capability()}), "
+              f"torch {torch.__version__}, "
               f"{torch.get_num_threads()} threads. Rates are the best of interleaved rounds; the "
               "ratio is ours / baseline."), "",
              "| " + " | ".join(MARKDOWN_COLUMNS) + " |", "|---" * len(MARKDOWN_COLUMNS) + "|"]
@@ -309,8 +337,9 @@ def main(argv=None) -> int:
                         help="measure only the manipulation suites' P1 and P2 rows and replace "
                              "them in OUT/perf.csv")
     parser.add_argument("--learners", action="store_true",
-                        help="measure only the P3 learner rows (SAC, DQN, PPO beside SB3) and "
-                             "replace them in OUT/perf.csv")
+                        help="measure only the P3 learner rows (DrQ-v2's update beside the "
+                             "official one; SAC, DQN, PPO beside SB3) and replace them in "
+                             "OUT/perf.csv")
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
     p1_steps, p1_rounds = (200, 2) if args.quick else (2000, 5)
@@ -322,7 +351,7 @@ def main(argv=None) -> int:
                 + manipulation_p2_rows(frames, rounds))
         sac = dqn = ppo = None
     elif args.learners:
-        rows, (sac, dqn, ppo) = [], _learner_rows()
+        rows, (sac, dqn, ppo) = [p3_drqv2_row(updates=5, rounds=3)], _learner_rows()
     elif args.quick:
         rows = (p1_rows(p1_steps, p1_rounds, families=("ur10", "dmc", "gym", "kelo", "robosuite"))
                 + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1])
@@ -340,7 +369,7 @@ def main(argv=None) -> int:
     if (args.p1_family or args.manipulation or args.learners) and (args.out / "perf.csv").exists():
         kept = pd.read_csv(args.out / "perf.csv")
         if args.learners:
-            kept = kept[~((kept.check == "P3") & kept["item"].str.endswith(" training"))]
+            kept = kept[kept.check != "P3"]
         else:
             replaced = {args.p1_family} if args.p1_family else set(MANIPULATION_TASKS)
             checks = ("P1",) if args.p1_family else ("P1", "P2")
