@@ -101,6 +101,18 @@ def episodes_ended(batch: TensorDictBase) -> int:
     return int(batch["next", "done"].sum())
 
 
+def native_bf16(device: torch.device) -> bool:
+    """Whether bf16 has hardware kernels here: a GPU that supports it, or a CPU whose oneDNN has
+    bf16 ones (AVX512-BF16 or AMX). On an AVX2-only CPU (AMD EPYC here) bf16 convolutions are
+    emulated: a batch-256 update took 20.5 s in bf16 against 2.9 s in fp32 on one thread."""
+    if device.type == "cuda":
+        return torch.cuda.is_bf16_supported()
+    try:   # the only query torch offers for it (private, hence the fallback)
+        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):
+        return False
+
+
 def polyak(target_params: list, online_params: list, tau: float) -> None:
     """target <- (1 - tau) target + tau online, in one fused call over all parameters (TorchRL's
     SoftUpdate walks a TensorDict of them; torch's own EMA helpers use this same foreach op)."""

@@ -28,7 +28,7 @@ from torch import nn
 from torch.nn import functional as F
 from torchrl.data import Bounded
 
-from algos import AlgoConfigError, Algorithm, load_optimizers
+from algos import AlgoConfigError, Algorithm, load_optimizers, native_bf16
 
 
 def stddev_schedule(spec: str | float, step: int) -> float:
@@ -59,18 +59,6 @@ def check(cfg) -> None:
     if cfg["precision"] not in PRECISIONS:
         raise AlgoConfigError(f"algo.precision must be one of {', '.join(PRECISIONS)}, got "
                               f"{cfg['precision']!r}")
-
-
-def native_bf16(device: torch.device) -> bool:
-    """Whether bf16 has hardware kernels here: a GPU that supports it, or a CPU whose oneDNN has
-    bf16 ones (AVX512-BF16 or AMX). On an AVX2-only CPU (AMD EPYC here) bf16 convolutions are
-    emulated: a batch-256 update took 20.5 s in bf16 against 2.9 s in fp32 on one thread."""
-    if device.type == "cuda":
-        return torch.cuda.is_bf16_supported()
-    try:   # the only query torch offers for it (private, hence the fallback)
-        return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
-    except (AttributeError, RuntimeError):
-        return False
 
 
 def random_shift(images: torch.Tensor, pad: int) -> torch.Tensor:

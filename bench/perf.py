@@ -295,8 +295,8 @@ def cpu_model() -> str:
 def cpu_capability() -> str:
     """The vector ISA torch dispatches to here (AVX2, AVX512), and whether oneDNN has native
     bf16 kernels: without them, DrQ-v2's bf16 update is emulated and several times slower."""
-    from algos.drqv2 import native_bf16
-    bf16 = "native bf16" if native_bf16(torch.device("cpu")) else "no native bf16"
+    import algos
+    bf16 = "native bf16" if algos.native_bf16(torch.device("cpu")) else "no native bf16"
     return f"{torch.backends.cpu.get_cpu_capability()}, {bf16}"
 
 
