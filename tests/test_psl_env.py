@@ -232,9 +232,10 @@ def test_chaining_pretrained_policies_and_refusing_one_that_sees_other_inputs(tm
     def train(name, *overrides):
         return run_cli("bench.train", "budget=smoke", "progress=false",
                        f"hydra.run.dir={tmp_path / name}", *overrides)
-    assert train("kettle", "task=kitchen/kettle", *PSL, "algo=sac").returncode == 0
+    short = ["budget.total_steps=20", "budget.eval_every=20"]   # finished runs are all it needs
+    assert train("kettle", "task=kitchen/kettle", *PSL, "algo=sac", *short).returncode == 0
     assert train("pixels", "task=kitchen/kettle", "task.method=psl", "task.obs=wrist",
-                 "task.image_size=32", "algo=drqv2").returncode == 0
+                 "task.image_size=32", "algo=drqv2", *short).returncode == 0
     assert train("e2e", "task=kitchen/kettle", "task.horizon=20", "budget.total_steps=20",
                  "algo=sac").returncode == 0
     kettle = tmp_path / "kettle"

@@ -152,8 +152,8 @@ RESUMABLE = {
     # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
     # and the Sequencing state come back from the checkpoint
     "psl_sac": ["task=metaworld/assembly", "task.method=psl", "task.obs=local_state",
-                "algo=sac", "budget.total_steps=600", "budget.eval_every=150",
-                "budget.eval_episodes=2", "algo.learning_starts=128", "algo.batch_size=64"],
+                "algo=sac", "budget.total_steps=300", "budget.eval_every=75",
+                "budget.eval_episodes=2", "algo.learning_starts=64", "algo.batch_size=64"],
     # three learners, an option running across the kill, and a high-level transition left open
     # at a batch end
     "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120",
