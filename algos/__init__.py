@@ -144,9 +144,7 @@ class TanhGaussian:
         return self._draw_log_prob(pre_tanh, loc, scale)
 
     def _draw_log_prob(self, pre_tanh, loc, scale) -> torch.Tensor:
-        log_prob = (-((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
-                    - math.log(math.sqrt(2 * math.pi))).sum(-1)
-        return log_prob - self._log_det(pre_tanh).sum(-1)
+        return self._normal_log_prob(pre_tanh, loc, scale) - self._log_det(pre_tanh).sum(-1)
 
     def log_prob(self, loc: torch.Tensor, scale: torch.Tensor,
                  action: torch.Tensor) -> torch.Tensor:
@@ -156,9 +154,14 @@ class TanhGaussian:
         squashed = action if self.squash is None else (action - self.squash[0]) / self.squash[1]
         limit = 1.0 - torch.finfo(squashed.dtype).resolution
         pre_tanh = squashed.clamp(-limit, limit).atanh()
-        return (0.0 - self._log_det(pre_tanh).sum(-1)) + (
-            -((pre_tanh - loc) ** 2) / (2 * scale ** 2) - scale.log()
-            - math.log(math.sqrt(2 * math.pi))).sum(-1)
+        return (0.0 - self._log_det(pre_tanh).sum(-1)) + self._normal_log_prob(pre_tanh, loc,
+                                                                               scale)
+
+    @staticmethod
+    def _normal_log_prob(x, loc, scale) -> torch.Tensor:
+        """The diagonal Normal's log-density, summed over the action (torch's Normal.log_prob)."""
+        return (-((x - loc) ** 2) / (2 * scale ** 2) - scale.log()
+                - math.log(math.sqrt(2 * math.pi))).sum(-1)
 
     def _log_det(self, pre_tanh: torch.Tensor) -> torch.Tensor:
         """log |d action / d pre_tanh| per dimension: the tanh's, then the bounds' map."""

@@ -233,7 +233,7 @@ class PPO(Algorithm):
         which has no closed form); the critic's squared error to GAE's value target (the more
         pessimistic of the clipped and unclipped predictions with `clip_value`). Each is its
         minibatch mean; the coefficients and clip bounds are ClipPPOLoss's own buffers."""
-        loss = self.loss
+        reference = self.loss   # ClipPPOLoss: its coefficients and bounds
         advantage = minibatch["advantage"]
         advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(ADVANTAGE_EPS)
         head = self.policy_net(minibatch["observation"])
@@ -245,7 +245,7 @@ class PPO(Algorithm):
             log_prob = dist.log_prob(minibatch["action"])
         log_weight = (log_prob - minibatch["action_log_prob"]).unsqueeze(-1)
         gain1 = log_weight.exp() * advantage
-        gain2 = log_weight.clamp(*loss._clip_bounds).exp() * advantage
+        gain2 = log_weight.clamp(*reference._clip_bounds).exp() * advantage
         gain = torch.stack([gain1, gain2], -1).min(dim=-1).values
         if dist is None:
             loc, scale = head
@@ -256,14 +256,15 @@ class PPO(Algorithm):
         value = self.value_net(minibatch["observation"])
         target = minibatch["value_target"]
         loss_value = torch.nn.functional.mse_loss(target, value, reduction="none")
-        if loss.clip_value is not None:
+        if reference.clip_value is not None:
             old_value = minibatch["state_value"]
-            clipped = old_value + (value - old_value).clamp(-loss.clip_value, loss.clip_value)
+            bound = reference.clip_value
+            clipped = old_value + (value - old_value).clamp(-bound, bound)
             loss_value = torch.maximum(loss_value, torch.nn.functional.mse_loss(
                 target, clipped, reduction="none"))
         return {"loss_objective": (-gain).mean(), "entropy": entropy.detach().mean(),
-                "loss_entropy": (-loss.entropy_coeff * entropy).mean(),
-                "loss_critic": (loss.critic_coeff * loss_value).mean()}
+                "loss_entropy": (-reference.entropy_coeff * entropy).mean(),
+                "loss_critic": (reference.critic_coeff * loss_value).mean()}
 
     def _normalised_rewards(self, batch) -> torch.Tensor:
         """Rewards over the running std of the discounted return (the statistics of the batches
