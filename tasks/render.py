@@ -86,7 +86,8 @@ class Cameras:
     """
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, names: list[str], size: int,
-                 profile: str, depth: bool = False, segmentation: bool = False):
+                 profile: str, depth: bool = False, segmentation: bool = False,
+                 sites: bool = True):
         apply_to_model(model, profile, size if profile == "fast" else None)
         if profile != "fast":   # the offscreen buffer must hold the image
             model.vis.global_.offwidth = max(model.vis.global_.offwidth, size)
@@ -103,6 +104,9 @@ class Cameras:
         # alive until close(): renderers freed by the garbage collector have hung a run.
         atexit.register(self.close)
         self._options = {name: mujoco.MjvOption() for name in names}
+        if not sites:   # markers, not matter: a depth sensor sees none of them
+            for option in self._options.values():
+                option.sitegroup[:] = 0
         if profile == "fast":
             self._hide_own_links(model)
         self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1

@@ -54,6 +54,18 @@ def test_sequencing_puts_the_hand_above_the_object_from_vision():
     assert np.linalg.norm(td["object_relative"].numpy() - (cube - hand)) < 0.03
 
 
+@pytest.mark.parametrize("task", ["robosuite/lift", "obstructed/push"])
+def test_the_sequencing_views_see_only_labelled_matter_and_plan_straight_when_clear(task):
+    # Sites are markers: drawn, robosuite's grip-site cylinder gave pixels with a depth and no
+    # label, a phantom obstacle under the hand that blocked every straight path (4-11k checks).
+    env, _ = make(task)
+    env.reset()
+    for view in env.sequencer.snapshot().views:
+        seen = (view.depth > 0) & (view.depth < env.sequencer.perception.max_depth)
+        assert (view.segmentation[seen] >= 0).all(), view.name
+    assert env.last_sequencing["ok"] and env.last_sequencing["checks"] < 500
+
+
 def test_teleport_and_plan_modes_end_at_the_same_stage_region():
     ends = {}
     for mode in ("teleport", "plan"):
@@ -70,7 +82,8 @@ def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
     env, saycan = make("robosuite/lift", "plan.prompt=skills", "psl.stage_horizon=50")
     steps = episode(env, saycan)
     last = steps[-1]
-    assert last["success"].item() and last["terminated"].item()
+    # the plan done ends the episode as a truncation: the learner bootstraps (tasks/psl/env.py)
+    assert last["success"].item() and last["truncated"].item() and not last["terminated"].item()
     assert last["stages_completed"].item() == 1 and last["seq_failed"].item() == 0
     assert last["learner_steps"].item() == len(steps) <= 50
     assert last["stage_1_done"].item() == 1   # robosuite Lift: a one-stage plan

@@ -181,7 +181,10 @@ class PSLEnv(SceneTask):
 
     def status(self) -> tuple[bool, bool]:
         """The stage's termination condition, from vision; the next stage's Sequencing when it
-        holds. Terminal once the last stage is done."""
+        holds. Never terminal: the episode ends after the last stage, but the task goes on (a
+        lifted cube keeps earning the task's reward), so the learner bootstraps from where it
+        stands, as the official code does by ending every episode with a truncation. A terminal
+        there would value finishing at 0, below hovering by the object on a dense reward."""
         ep = self.ep
         self.track_stages()
         seen = self.sequencer.snapshot()
@@ -205,12 +208,12 @@ class PSLEnv(SceneTask):
             ep.ended = True
         if seen is not None:
             self._estimate(seen)
-        return ep.success, ep.ended and ep.stage == len(self.plan)
+        return ep.success, False
 
     def truncated(self) -> bool:
-        # Cut short by a stage out of steps or a Sequencing failure, never by the horizon: PSL's
-        # episode is its stages. A failure on the way to the first stage ends the episode at the
-        # learner's first step (a reset is never done).
+        # Ended by the last stage done, a stage out of steps or a Sequencing failure, never by
+        # the horizon: PSL's episode is its stages. A failure on the way to the first stage ends
+        # the episode at the learner's first step (a reset is never done).
         return self.ep.ended and self.ep.t > 0
 
     def _estimate(self, seen: Snapshot) -> None:
