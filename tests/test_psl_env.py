@@ -66,6 +66,22 @@ def test_the_sequencing_views_see_only_labelled_matter_and_plan_straight_when_cl
     assert env.last_sequencing["ok"] and env.last_sequencing["checks"] < 500
 
 
+def test_a_door_handle_is_reached_with_the_hand_turned_about_the_vertical():
+    # "gripper down" as at home collides with the door panel beside the handle; the handle's
+    # grasp_yaws (conf/psl/plans/robosuite.yaml) turn the hand until one pose clears it
+    env, _ = make("robosuite/door")
+    env.reset()
+    assert env.last_sequencing["ok"], env.last_sequencing
+    home, hand = env.sequencer.home_rotation, env.scene.data.site_xmat[env.sequencer.ee_site]
+    turn = home.T @ hand.reshape(3, 3)
+    assert abs(abs(np.degrees(np.arctan2(turn[1, 0], turn[0, 0]))) - 90) < 5
+    # without them, no pose clears it: the Sequencing fails and the episode records it
+    env, _ = make("robosuite/door", "seq.back_off=[1.0]")
+    env.grounding["door handle"].pop("grasp_yaws")
+    env.reset()
+    assert not env.last_sequencing["ok"]
+
+
 def test_teleport_and_plan_modes_end_at_the_same_stage_region():
     ends = {}
     for mode in ("teleport", "plan"):

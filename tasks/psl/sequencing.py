@@ -203,10 +203,17 @@ class Sequencer:
 
         clock = time.perf_counter()
         q_goal = None
-        for back_off in self.seq["back_off"]:   # nearest first; farther if that pose collides
-            target = self.target_position(stage, seen, held, back_off)
-            q_goal = solve_ik(self.kinematics, target, self.home_rotation, q_start, rng,
-                              valid=valid)
+        # The hand's orientation, "gripper down", then turned about the vertical by each of the
+        # object's `grasp_yaws` (deg), if its data has them: Panda's 20 cm-wide hand fits beside
+        # robosuite's door panel only turned. A held object is carried as it was grasped.
+        yaws = [0.0] if held else [0.0, *self.grounding[stage.object].get("grasp_yaws", ())]
+        for yaw in yaws:
+            rotation = _about_vertical(yaw) @ self.home_rotation
+            for back_off in self.seq["back_off"]:   # nearest first; farther if that one collides
+                target = self.target_position(stage, seen, held, back_off)
+                q_goal = solve_ik(self.kinematics, target, rotation, q_start, rng, valid=valid)
+                if q_goal is not None:
+                    break
             if q_goal is not None:
                 break
         times["ik_s"] = time.perf_counter() - clock
@@ -276,6 +283,12 @@ def _robot_drawn_by_collision_geometry(model: mujoco.MjModel, robot: list[int]) 
     view.geom_group[on_robot & collides] = 0
     view.geom_rgba[on_robot & collides, 3] = 1.0
     return view
+
+
+def _about_vertical(degrees: float) -> np.ndarray:
+    angle = np.deg2rad(degrees)
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def _untouched(points: np.ndarray, kinematics, q, margin: float) -> np.ndarray:

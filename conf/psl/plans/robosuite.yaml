@@ -64,7 +64,9 @@ tasks:
     objects:
       # The handle (and latch) is the body Door_latch; turning it moves Door_latch_joint,
       # opening the door Door_hinge.
-      "door handle": {stage: door, bodies: [Door_latch], joint: Door_latch_joint}
+      # grasp_yaws: no top grasp "gripper down" clears the door panel; turned 90 deg, one does.
+      "door handle": {stage: door, bodies: [Door_latch], joint: Door_latch_joint,
+                      grasp_yaws: [90, -90]}
       "door": {stage: door, bodies: [Door_door], joint: Door_hinge}
   pick_place_can:
     description: "can goes into bin 1"
