@@ -109,6 +109,7 @@ def test_plans_name_known_objects_and_operators(task):
         assert set(grounding) <= {"stage", "bodies", "joint", "part", "grasp_part",
                                   "approach_height", "place_height", "grasp_yaws"}, name
         assert grounding["stage"] and grounding["bodies"], name
+        assert all(isinstance(y, (int, float)) for y in grounding.get("grasp_yaws", [])), name
 
 
 def _skill_pattern(skill: str) -> re.Pattern:

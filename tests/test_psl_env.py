@@ -73,10 +73,17 @@ def test_a_door_handle_is_reached_with_the_hand_turned_about_the_vertical():
     env.reset()
     assert env.last_sequencing["ok"], env.last_sequencing
     home, hand = env.sequencer.home_rotation, env.scene.data.site_xmat[env.sequencer.ee_site]
-    turn = home.T @ hand.reshape(3, 3)
+    turn = hand.reshape(3, 3) @ home.T   # world frame: a turn about the world's vertical
+    assert turn[2, 2] > 0.99
     assert abs(abs(np.degrees(np.arctan2(turn[1, 0], turn[0, 0]))) - 90) < 5
+    # the handle, once grasped, is carried in the grasp's orientation, and a resume keeps it
+    assert np.allclose(env.sequencer.grasp_rotation @ home.T, turn, atol=0.1)
+    state = env.sim_state()
+    env.sequencer.grasp_rotation = None
+    env.restore_sim(state)
+    assert env.sequencer.grasp_rotation is not None
     # without them, no pose clears it: the Sequencing fails and the episode records it
-    env, _ = make("robosuite/door", "seq.back_off=[1.0]")
+    env, _ = make("robosuite/door")
     env.grounding["door handle"].pop("grasp_yaws")
     env.reset()
     assert not env.last_sequencing["ok"]

@@ -248,11 +248,13 @@ class PSLEnv(SceneTask):
     # ---------------------------------------------------------------------------------- resume
     def sim_state(self) -> dict:
         # The orientation IK keeps ("gripper down") is the first reset's: a resumed env has none.
-        return {"scene": super().sim_state(), "home_rotation": self.sequencer.home_rotation}
+        return {"scene": super().sim_state(), "home_rotation": self.sequencer.home_rotation,
+                "grasp_rotation": self.sequencer.grasp_rotation}
 
     def restore_sim(self, state: dict) -> None:
         super().restore_sim(state["scene"])
         self.sequencer.home_rotation = state["home_rotation"]
+        self.sequencer.grasp_rotation = state.get("grasp_rotation", state["home_rotation"])
 
 
 def end_effector_scale(scene: Scene) -> np.ndarray:

@@ -109,8 +109,9 @@ class Sequencer:
         self.ee_site = model.site(scene.ee_site).id
         self.kinematics = ArmKinematics(model, list(scene.arm_joints),
                                         model.site(self.ee_site).name)
-        # The end effector's orientation at the first reset: "gripper down".
-        self.home_rotation = None
+        # The end effector's orientation at the first reset: "gripper down"; and the one the last
+        # grasp was approached with, which a held object is carried in.
+        self.home_rotation = self.grasp_rotation = None
         robot = np.zeros(model.nbody, bool)
         robot[self.robot_body_ids] = True
         self._robot_geom = robot[model.geom_bodyid]
@@ -206,9 +207,12 @@ class Sequencer:
         # The hand's orientation, "gripper down", then turned about the vertical by each of the
         # object's `grasp_yaws` (deg), if its data has them: Panda's 20 cm-wide hand fits beside
         # robosuite's door panel only turned. A held object is carried as it was grasped.
-        yaws = [0.0] if held else [0.0, *self.grounding[stage.object].get("grasp_yaws", ())]
-        for yaw in yaws:
-            rotation = _about_vertical(yaw) @ self.home_rotation
+        if held:
+            rotations = [self.grasp_rotation]
+        else:
+            yaws = [0.0, *self.grounding[stage.object].get("grasp_yaws", ())]
+            rotations = [_about_vertical(yaw) @ self.home_rotation for yaw in yaws]
+        for rotation in rotations:
             for back_off in self.seq["back_off"]:   # nearest first; farther if that one collides
                 target = self.target_position(stage, seen, held, back_off)
                 q_goal = solve_ik(self.kinematics, target, rotation, q_start, rng, valid=valid)
@@ -220,6 +224,8 @@ class Sequencer:
         if q_goal is None:
             out["reason"] = "no collision-free IK solution"
             return out
+        if stage.operator == "grasp":
+            self.grasp_rotation = rotation
         clock = time.perf_counter()
         result = plan_path(self.kinematics, valid, q_start, q_goal,
                            max_checks=int(self.seq["max_checks"]), planner=self.seq["planner"],

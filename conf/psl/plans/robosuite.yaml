@@ -19,6 +19,8 @@
 #                   approach_height: m above the object's estimated centre that a grasp stage
 #                           starts from, where seq.approach_height (0.08) is too far for the
 #                           learner's 25 steps (Meta-World's hand moves <= 1 cm per step).
+#                   grasp_yaws: degrees about the vertical the hand may also be turned by, in
+#                           order, where no "gripper down" pose clears the scene (the door).
 #   stage_operators  (only where the internal operator differs from §G's; none here.)
 #
 # Skills: each maps to the (operator, object) stage it executes; `object: X` is the target the
