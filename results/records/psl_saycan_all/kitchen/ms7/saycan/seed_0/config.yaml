@@ -118,7 +118,7 @@ name: psl_saycan_all
 seed: 0
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: skills

@@ -120,7 +120,7 @@ name: psl_tab_c2
 seed: 0
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: stages

@@ -120,7 +120,7 @@ name: psl_tab_c2
 seed: 0
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: stages
@@ -172,6 +172,7 @@ sweeps:
   task.obs: local_state
   algo: sac
   psl.stage_horizon: 50
+  task: metaworld/assembly
 - algo: saycan
   task.method: psl
   task.obs: local_state
@@ -226,20 +227,6 @@ table:
     method: PSL
     task: MW-Hammer
     metric: success_rate
-- task: metaworld/bin_picking
-  algo: sac
-  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
-  label: PSL (SAC, local state, 50 steps/stage)
-  metric: success_rate
-  comparable: false
-  note: 'SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the
-    paper: DrQ-v2 on the wrist camera'
-  paper:
-    source: psl_appendix
-    table: C.2
-    method: PSL
-    task: MW-BinPick
-    metric: success_rate
 - task: metaworld/assembly
   algo: sac
   variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
@@ -253,20 +240,6 @@ table:
     table: C.2
     method: PSL
     task: MW-Assembly
-    metric: success_rate
-- task: metaworld/hammer
-  algo: sac
-  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
-  label: PSL (SAC, local state, 50 steps/stage)
-  metric: success_rate
-  comparable: false
-  note: 'SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the
-    paper: DrQ-v2 on the wrist camera'
-  paper:
-    source: psl_appendix
-    table: C.2
-    method: PSL
-    task: MW-Hammer
     metric: success_rate
 - task: metaworld/bin_picking
   algo: sac
@@ -517,20 +490,6 @@ table:
   label: PSL (SAC, local state)
   metric: stage_1_done
   in_table: C.3
-- task: metaworld/bin_picking
-  algo: sac
-  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
-  label: PSL (SAC, local state, 50 steps/stage)
-  metric: success_rate
-  reach: converged
-  x: episodes
-  in_table: C.3
-- task: metaworld/bin_picking
-  algo: sac
-  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
-  label: PSL (SAC, local state, 50 steps/stage)
-  metric: stage_1_done
-  in_table: C.3
 - task: metaworld/assembly
   algo: sac
   variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
@@ -540,20 +499,6 @@ table:
   x: episodes
   in_table: C.3
 - task: metaworld/assembly
-  algo: sac
-  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
-  label: PSL (SAC, local state, 50 steps/stage)
-  metric: stage_1_done
-  in_table: C.3
-- task: metaworld/hammer
-  algo: sac
-  variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
-  label: PSL (SAC, local state, 50 steps/stage)
-  metric: success_rate
-  reach: converged
-  x: episodes
-  in_table: C.3
-- task: metaworld/hammer
   algo: sac
   variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
   label: PSL (SAC, local state, 50 steps/stage)

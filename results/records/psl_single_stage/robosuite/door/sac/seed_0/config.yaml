@@ -1,6 +1,6 @@
 task:
-  method: psl
-  obs: local_state
+  method: e2e
+  obs: state
   image_size: 84
   render: fast
   depth: false
@@ -49,7 +49,7 @@ task:
     cage_margin: 0.01
     cage_points: 5
     place_radius: 0.05
-    place_height: 0.08
+    place_height: 0.04
     push_distance: 0.05
     slide_distance: 0.1
     turn_angle: 0.3
@@ -61,7 +61,7 @@ task:
     - learner_steps
     - seq_contacts
   family: robosuite
-  name: lift
+  name: door
   robot: Panda
   controller: BASIC
   reward_shaping: true
@@ -120,7 +120,7 @@ budget:
 logger:
   name: csv
 name: psl_single_stage
-seed: 2
+seed: 0
 threads: 1
 num_envs: 1
 progress: true
@@ -156,7 +156,7 @@ psl:
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3
@@ -179,6 +179,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -209,6 +211,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -239,6 +243,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -269,6 +275,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -299,6 +307,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -329,6 +339,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -359,6 +371,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -389,6 +403,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -419,6 +435,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -449,6 +467,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
@@ -479,6 +499,8 @@ table:
     task.method: psl
   label: PSL (SAC, local state)
   metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera'
   paper:
     source: psl_appendix
     table: C.2-text
