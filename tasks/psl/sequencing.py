@@ -8,6 +8,7 @@ suite's own end-effector controller, counting its steps and any contact with the
 from __future__ import annotations
 
 import copy
+import itertools
 import time
 
 import mujoco
@@ -212,12 +213,10 @@ class Sequencer:
         else:
             yaws = [0.0, *self.grounding[stage.object].get("grasp_yaws", ())]
             rotations = [_about_vertical(yaw) @ self.home_rotation for yaw in yaws]
-        for rotation in rotations:
-            for back_off in self.seq["back_off"]:   # nearest first; farther if that one collides
-                target = self.target_position(stage, seen, held, back_off)
-                q_goal = solve_ik(self.kinematics, target, rotation, q_start, rng, valid=valid)
-                if q_goal is not None:
-                    break
+        # Each orientation at every back-off, nearest first; farther if that one collides.
+        for rotation, back_off in itertools.product(rotations, self.seq["back_off"]):
+            target = self.target_position(stage, seen, held, back_off)
+            q_goal = solve_ik(self.kinematics, target, rotation, q_start, rng, valid=valid)
             if q_goal is not None:
                 break
         times["ik_s"] = time.perf_counter() - clock
