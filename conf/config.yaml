@@ -59,6 +59,8 @@ seq:
   waypoint_tolerance: 0.01   # m
 psl:
   stage_horizon: 25  # learner steps per stage (§D.3.2)
+  rotation: true     # the learner's action turns the hand (the suite's own action, as the official
+                     # code's OSC pose); false: position and gripper, the Sequencing's orientation held
   # Stage termination from the estimated poses (§D.3.1); thresholds as the suites' own checks use them.
   lift: 0.02           # grasp: the object rose this much (m) since the stage began ...
   cage_margin: 0.01    # ... at least cage_points of its points lie within this (m) of the gripper's

@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from tasks import TaskConfigError
-from tasks.base import integer, vector
+from tasks.base import box, integer, vector
 from tasks.manipulation import Scene, SceneTask
 from tasks.psl import plan as plan_module
 from tasks.psl import plans as plan_data
@@ -123,7 +123,12 @@ class PSLEnv(SceneTask):
         self.grounding = plan_data.load(family)["tasks"][name]["objects"]
         self.local_state = cfg["obs"] == "local_state"
         self.stage_horizon = int(cfg["psl"]["stage_horizon"])
-        self.ee_scale = end_effector_scale(scene)
+        # The learner's action: the suite's own ([position, rotation, gripper] on robosuite and
+        # Kitchen, as the official code's OSC pose), or with psl.rotation=false position and
+        # gripper only, the hand held in the orientation the Sequencing module chose.
+        turns = bool(cfg["psl"].get("rotation", True)) or len(scene.action_low) <= 4
+        self.action_dims = np.arange(len(scene.action_low)) if turns else np.array([0, 1, 2, -1])
+        self.ee_scale = end_effector_scale(scene)[:None if turns else 3]
         # task.action_repeat is not PSL's: its learner acts once per control step (§D.3.2).
         super().__init__(scene, cfg, seed=seed, action_repeat=1)
         self.sequencer = Sequencer(scene, cfg, self.grounding)
@@ -173,8 +178,13 @@ class PSLEnv(SceneTask):
         ep.stage_t = 0
         ep.start = self.monitor.begin(stage, seen)
 
+    def action_space(self):
+        return box(self.scene.action_low[self.action_dims], self.scene.action_high[self.action_dims])
+
     def advance(self, action: np.ndarray) -> float:
-        action = self.clip(action)
+        full = np.zeros(len(self.scene.action_low))   # a dimension left out holds still
+        full[self.action_dims] = action
+        action = self.clip(full)
         self.ep.gripper = float(action[-1])
         self.ep.stage_t += 1
         return self.scene.step(action)
