@@ -86,8 +86,7 @@ class Cameras:
     """
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, names: list[str], size: int,
-                 profile: str, depth: bool = False, segmentation: bool = False,
-                 sites: bool = True):
+                 profile: str, depth: bool = False, segmentation: bool = False):
         apply_to_model(model, profile, size if profile == "fast" else None)
         if profile != "fast":   # the offscreen buffer must hold the image
             model.vis.global_.offwidth = max(model.vis.global_.offwidth, size)
@@ -104,11 +103,16 @@ class Cameras:
         # alive until close(): renderers freed by the garbage collector have hung a run.
         atexit.register(self.close)
         self._options = {name: mujoco.MjvOption() for name in names}
-        if not sites:   # markers, not matter: a depth sensor sees none of them
-            for option in self._options.values():
-                option.sitegroup[:] = 0
         if profile == "fast":
             self._hide_own_links(model)
+        # Sites are markers, not matter: RGB draws them (Meta-World's goal markers are policy
+        # input), depth and segmentation do not (a depth sensor sees none; drawn, robosuite's
+        # grip-site cylinder stood in a depth cloud as an obstacle under the hand).
+        self._matter_options = {}
+        for name, option in self._options.items():
+            matter = self._matter_options[name] = mujoco.MjvOption()
+            matter.geomgroup[:] = option.geomgroup
+            matter.sitegroup[:] = 0
         self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1
 
     def _renderer(self, channel: str) -> mujoco.Renderer:
@@ -144,8 +148,9 @@ class Cameras:
         for name, option in self._options.items():
             option.geomgroup[self.HIDDEN_GROUP] = int(model.cam_bodyid[self.ids[name]] == 0)
 
-    def _draw(self, renderer, name):
-        renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
+    def _draw(self, renderer, name, matter: bool = False):
+        options = (self._matter_options if matter else self._options)[name]
+        renderer.update_scene(self.data, camera=self.ids[name], scene_option=options)
         if self.profile == "fast":
             for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
                          mujoco.mjtRndFlag.mjRND_FOG, mujoco.mjtRndFlag.mjRND_HAZE):
@@ -158,11 +163,11 @@ class Cameras:
 
     def depth(self, name) -> np.ndarray:
         """float32 (1, size, size): distance along the optical axis, in metres."""
-        return self._draw(self._renderer("depth"), name)[None].astype(np.float32)
+        return self._draw(self._renderer("depth"), name, matter=True)[None].astype(np.float32)
 
     def segmentation(self, name) -> np.ndarray:
         """int64 (1, size, size): the id of the body whose geom covers the pixel (-1: none)."""
-        geom = self._draw(self._renderer("segmentation"), name)
+        geom = self._draw(self._renderer("segmentation"), name, matter=True)
         ids = np.where(geom[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, geom[..., 0], -1)
         return self.geom_body[ids][None].astype(np.int64)
 
@@ -171,7 +176,8 @@ class Cameras:
         flat segment colours, so one render and one read give both. `per="geom"` gives geom ids
         instead of body ids (parts of a body: a door's handle)."""
         renderer = self._renderer("depth")
-        renderer.update_scene(self.data, camera=self.ids[name], scene_option=self._options[name])
+        renderer.update_scene(self.data, camera=self.ids[name],
+                              scene_option=self._matter_options[name])
         scene, context = renderer.scene, renderer._mjr_context
         scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = True
         scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True

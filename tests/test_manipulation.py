@@ -239,6 +239,23 @@ def test_depth_intrinsics_and_pose_project_an_object_to_its_pixel(task, camera):
     assert in_camera[2] - 0.2 < depth <= in_camera[2] + 0.01
 
 
+@pytest.mark.parametrize("task,camera,markers", [("robosuite/lift", "agentview", False),
+                                                 ("metaworld/assembly", "corner", True)])
+def test_depth_and_segmentation_see_matter_while_rgb_keeps_the_markers(task, camera, markers):
+    """Sites are markers: RGB draws them (Meta-World's goal markers are policy input), depth and
+    segmentation do not, so every pixel nearer than the far plane belongs to a geom."""
+    env = make(task, "task.obs=fixed", f"task.fixed_cameras=[{camera}]", "task.depth=true",
+               "task.segmentation=true", "task.image_size=128")
+    td = env.reset()
+    depth, labels = td[f"depth_{camera}"][0].numpy(), td[f"segmentation_{camera}"][0].numpy()
+    seen = depth < 0.99 * depth.max()
+    assert seen.mean() > 0.5 and (labels[seen] >= 0).all()
+    cameras = env.cameras
+    drawn = cameras.rgb(camera)
+    cameras._options[camera].sitegroup[:] = 0
+    assert np.array_equal(drawn, cameras.rgb(camera)) != markers   # Meta-World's are in the image
+
+
 def test_fast_profile_wrist_image_matches_with_the_arm_drawn():
     """`fast` skips the links behind a wrist camera; from the start pose it sees no difference."""
     env = make("robosuite/lift", "task.obs=wrist")

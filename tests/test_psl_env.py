@@ -112,6 +112,27 @@ def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
     assert last["stage_1_done"].item() == 1   # robosuite Lift: a one-stage plan
 
 
+def test_without_rotation_the_learner_moves_the_hand_and_never_turns_it():
+    turning, _ = make("robosuite/lift")
+    env, saycan = make("robosuite/lift", "psl.rotation=false", "plan.prompt=skills",
+                       "psl.stage_horizon=50")
+    check_env_specs(env)
+    assert turning.action_spec.shape[-1] == 7 and env.action_spec.shape[-1] == 4
+    assert len(env.ee_scale) == 3
+    env.reset()
+    before = env.scene.data.site_xmat[env.sequencer.ee_site].reshape(3, 3).copy()
+    start = env.sequencer.ee_position()
+    env.advance(np.array([0.0, 0.0, 1.0, -1.0]))   # up, gripper open
+    for _ in range(4):
+        env.advance(np.array([0.0, 0.0, 1.0, -1.0]))
+    after = env.scene.data.site_xmat[env.sequencer.ee_site].reshape(3, 3)
+    assert env.sequencer.ee_position()[2] - start[2] > 0.02          # the hand rose ...
+    turned = np.degrees(np.arccos(np.clip((np.trace(before.T @ after) - 1) / 2, -1, 1)))
+    assert turned < 2.0                                              # ... and kept its orientation
+    # the scripted skills lift the cube with position actions alone
+    assert episode(env, saycan)[-1]["success"].item()
+
+
 def test_saycan_solves_two_stage_assembly_carrying_the_wrench_by_its_handle():
     """Meta-World's wrench hangs from its parent's free joint: a teleport must carry it. It is
     grasped by its handle (grasp_part) and placed as a whole, ring over the peg; both stages'

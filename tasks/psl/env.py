@@ -179,7 +179,8 @@ class PSLEnv(SceneTask):
         ep.start = self.monitor.begin(stage, seen)
 
     def action_space(self):
-        return box(self.scene.action_low[self.action_dims], self.scene.action_high[self.action_dims])
+        dims = self.action_dims
+        return box(self.scene.action_low[dims], self.scene.action_high[dims])
 
     def advance(self, action: np.ndarray) -> float:
         full = np.zeros(len(self.scene.action_low))   # a dimension left out holds still

@@ -91,11 +91,9 @@ class Sequencer:
         self.robot_body_ids = robot_bodies(model, scene.arm_joints)
         self.view_model = _robot_drawn_by_collision_geometry(model, self.robot_body_ids)
         self.view_data = mujoco.MjData(self.view_model)
-        # No sites: drawn, robosuite's grip-site cylinder (a marker under the gripper that no
-        # segment label covers) stood in the scene cloud as an obstacle 1-5 cm below the hand.
         self.cameras = render.Cameras(self.view_model, self.view_data, self.cameras_names,
                                       int(seq["camera_size"]), cfg["render"], depth=True,
-                                      segmentation=True, sites=False)
+                                      segmentation=True)
         # The segmenter works on geoms, so that a label can be part of a body (a door's handle).
         geoms = [f"geom {g}" for g in range(model.ngeom)]
         on_robot = np.flatnonzero(np.isin(model.geom_bodyid, self.robot_body_ids))
