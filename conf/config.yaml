@@ -59,6 +59,8 @@ seq:
   waypoint_tolerance: 0.01   # m
 psl:
   stage_horizon: 25  # learner steps per stage (§D.3.2)
+  control_steps: 1   # the suite's control steps per learner action: §D.3.2's action repeat 1; the
+                     # official code's Meta-World runs use 2 (and 100 learner steps an episode)
   rotation: true     # the learner's action turns the hand (the suite's own action, as the official
                      # code's OSC pose); false: position and gripper, the Sequencing's orientation held
   # Stage termination from the estimated poses (§D.3.1); thresholds as the suites' own checks use them.

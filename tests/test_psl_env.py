@@ -133,6 +133,23 @@ def test_without_rotation_the_learner_moves_the_hand_and_never_turns_it():
     assert episode(env, saycan)[-1]["success"].item()
 
 
+def test_control_steps_repeat_a_learner_action_and_the_stage_counts_learner_actions():
+    moved = {}
+    for steps in (1, 2):
+        env, _ = make("metaworld/assembly", f"psl.control_steps={steps}", "psl.stage_horizon=6")
+        td = env.reset()
+        start = env.sequencer.ee_position()
+        up = torch.tensor([0.0, 0.0, 1.0, -1.0])
+        for _ in range(3):
+            td = env.step(td.set("action", up))["next"]
+        moved[steps] = env.sequencer.ee_position()[2] - start[2]
+        assert td["stage_steps"].item() == 3 and td["learner_steps"].item() == 3
+        for _ in range(3):
+            td = env.step(td.set("action", up))["next"]
+        assert td["truncated"].item() and td["learner_steps"].item() == 6   # 6 learner actions
+    assert moved[2] > 1.6 * moved[1]   # twice the control steps: further (the mocap lags)
+
+
 def test_saycan_solves_two_stage_assembly_carrying_the_wrench_by_its_handle():
     """Meta-World's wrench hangs from its parent's free joint: a teleport must carry it. It is
     grasped by its handle (grasp_part) and placed as a whole, ring over the peg; both stages'

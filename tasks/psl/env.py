@@ -129,7 +129,10 @@ class PSLEnv(SceneTask):
         turns = bool(cfg["psl"].get("rotation", True)) or len(scene.action_low) <= 4
         self.action_dims = np.arange(len(scene.action_low)) if turns else np.array([0, 1, 2, -1])
         self.ee_scale = end_effector_scale(scene)[:None if turns else 3]
-        # task.action_repeat is not PSL's: its learner acts once per control step (§D.3.2).
+        # Control steps per learner action: §D.3.2's action repeat 1 by default; the official
+        # Meta-World runs use 2. Repeated here, not by task.action_repeat, so that a stage's
+        # horizon, its checks and `learner_steps` stay counted in learner actions.
+        self.control_steps = int(cfg["psl"]["control_steps"])
         super().__init__(scene, cfg, seed=seed, action_repeat=1)
         self.sequencer = Sequencer(scene, cfg, self.grounding)
         self.monitor = StageMonitor(self.sequencer, self.grounding, cfg)
@@ -188,7 +191,11 @@ class PSLEnv(SceneTask):
         action = self.clip(full)
         self.ep.gripper = float(action[-1])
         self.ep.stage_t += 1
-        return self.scene.step(action)
+        reward = self.scene.step(action)
+        for _ in range(self.control_steps - 1):   # success is latched at every control step
+            self.track_stages()
+            reward += self.scene.step(action)
+        return reward
 
     def status(self) -> tuple[bool, bool]:
         """The stage's termination condition, from vision; the next stage's Sequencing when it
@@ -293,7 +300,7 @@ def check(cfg: dict) -> None:
     if isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 1:
         raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, got {horizon!r}")
     if int(cfg.get("action_repeat", 1)) != 1:
-        raise TaskConfigError(f"task.method=psl acts one control step per learner action (§D.3.2), "
+        raise TaskConfigError(f"task.method=psl repeats a learner action psl.control_steps times, "
                               f"got task.action_repeat={cfg['action_repeat']}; valid: 1")
     if cfg["seq"]["mode"] not in ("teleport", "plan"):
         raise TaskConfigError(f"unknown seq.mode {cfg['seq']['mode']!r}; valid: teleport, plan")
