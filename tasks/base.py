@@ -97,8 +97,8 @@ class Task(EnvBase):
         action_space() -> spec
         begin(case)                   start an episode: `case` is the evaluation case's value, or
                                       None (draw it from `self.rng`)
-        advance(action) -> float      one control step; its reward
-        status() -> (success, terminated)   after each control step
+        advance(action) -> float      one control step (PSL's: psl.control_steps); its reward
+        status() -> (success, terminated)   after each advance
         observe() -> {key: value}     every output's value now (numpy or Python scalars)
         sim_state() / restore_sim(s)  what lives outside `self.ep` (the simulator), for resume
         truncated() -> bool           optional: cut short now (default: at the horizon)

@@ -147,6 +147,16 @@ def test_control_steps_repeat_a_learner_action_and_the_stage_counts_learner_acti
         for _ in range(3):
             td = env.step(td.set("action", up))["next"]
         assert td["truncated"].item() and td["learner_steps"].item() == 6   # 6 learner actions
+        env.reset()
+        calls = []
+
+        def step_paying_one(action, calls=calls, scene_step=env.scene.step):
+            calls.append(scene_step(action))
+            return 1.0
+
+        env.scene.step = step_paying_one
+        reward = env.step(td.set("action", up))["next", "reward"].item()
+        assert len(calls) == steps and reward == steps   # each control step's reward, summed
     assert moved[2] > 1.6 * moved[1]   # twice the control steps: further (the mocap lags)
 
 

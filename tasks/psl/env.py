@@ -115,7 +115,7 @@ class StageMonitor:
 
 class PSLEnv(SceneTask):
     """A manipulation task's scene behind the Plan and Sequencing modules; the learner acts only
-    inside each stage's region, one control step per learner step."""
+    inside each stage's region, `psl.control_steps` control steps per learner action."""
 
     def __init__(self, scene: Scene, cfg: dict, seed: int = 0):
         family, name = cfg["family"], cfg["name"]
@@ -125,14 +125,16 @@ class PSLEnv(SceneTask):
         self.stage_horizon = int(cfg["psl"]["stage_horizon"])
         # The learner's action: the suite's own ([position, rotation, gripper] on robosuite and
         # Kitchen, as the official code's OSC pose), or with psl.rotation=false position and
-        # gripper only, the hand held in the orientation the Sequencing module chose.
-        turns = bool(cfg["psl"].get("rotation", True)) or len(scene.action_low) <= 4
+        # gripper only, a zero rotation command: the hand keeps the orientation it has (the
+        # Sequencing module's, unless contact turns it). Meta-World's action has no rotation.
+        turns = cfg["psl"]["rotation"] or len(scene.action_low) <= 4
         self.action_dims = np.arange(len(scene.action_low)) if turns else np.array([0, 1, 2, -1])
-        self.ee_scale = end_effector_scale(scene)[:None if turns else 3]
         # Control steps per learner action: §D.3.2's action repeat 1 by default; the official
         # Meta-World runs use 2. Repeated here, not by task.action_repeat, so that a stage's
         # horizon, its checks and `learner_steps` stay counted in learner actions.
         self.control_steps = int(cfg["psl"]["control_steps"])
+        # metres (rad) per unit of action over one learner action's control steps
+        self.ee_scale = end_effector_scale(scene)[:None if turns else 3] * self.control_steps
         super().__init__(scene, cfg, seed=seed, action_repeat=1)
         self.sequencer = Sequencer(scene, cfg, self.grounding)
         self.monitor = StageMonitor(self.sequencer, self.grounding, cfg)
@@ -299,6 +301,12 @@ def check(cfg: dict) -> None:
     horizon = cfg["psl"]["stage_horizon"]
     if isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 1:
         raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, got {horizon!r}")
+    steps = cfg["psl"]["control_steps"]
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        raise TaskConfigError(f"psl.control_steps must be an integer >= 1, got {steps!r}")
+    if not isinstance(cfg["psl"]["rotation"], bool):
+        raise TaskConfigError(f"psl.rotation must be true or false, got "
+                              f"{cfg['psl']['rotation']!r}")
     if int(cfg.get("action_repeat", 1)) != 1:
         raise TaskConfigError(f"task.method=psl repeats a learner action psl.control_steps times, "
                               f"got task.action_repeat={cfg['action_repeat']}; valid: 1")
