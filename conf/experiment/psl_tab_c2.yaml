@@ -4,7 +4,10 @@
 # state)`; the paper's PSL is DrQ-v2 on the wrist camera: psl_tab_c2_paper), beside E2E (SAC on
 # the task's state vector, the same 20k agent steps) and the SayCan-style baseline (scripted
 # skills behind the same Plan and Sequencing modules, as psl_saycan_all, with 3 seeds here), 3 seeds
-# each. RAPS and TAMP are the paper's numbers only. Run it with
+# each. RAPS and TAMP are the paper's numbers only. PSL runs twice: at §D.3.2's 25 actions a stage
+# of one control step, and at the official code's Meta-World episode (2 control steps an action,
+# 50 actions a stage). On one core here a PSL run takes 12-33 min, 13-35 min at 2 control steps.
+# Run it with
 #   python -m bench.reproduce experiment=psl_tab_c2 hydra/launcher=local
 defaults:
   - override /budget: cpu
@@ -28,6 +31,13 @@ sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac}
   - {task.method: psl, task.obs: local_state, algo: sac, psl.stage_horizon: 50,
      task: metaworld/assembly}
+  # the official code's Meta-World episode (launch_scripts/psl_metaworld.py: action_repeat=2,
+  # path_length=200: 100 learner actions of 2 control steps for the two stages), where §D.3.2's
+  # 25 actions of one step leave Meta-World's hand 25 cm and its fingers ~10 steps for a grasp
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50}
+  # ... and on assembly for 60k learner actions (~80 min on one core here)
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
+     budget.total_steps: 60000, task: metaworld/assembly}
   - {algo: saycan, task.method: psl, task.obs: local_state, plan.prompt: skills,
      psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
   - {algo: sac}
@@ -53,6 +63,23 @@ table:
   - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps, 50 per stage (the paper: 25); the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
+  # with the official code's Meta-World episode: 2 control steps an action, 50 actions a stage
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
+  - {task: metaworld/assembly, algo: sac, variant: "budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, 60k)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 60k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
   # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
   - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
@@ -127,3 +154,25 @@ table:
      label: "PSL (SAC, local state, 50 steps/stage)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: "psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, 50 steps/stage)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, 60k)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, 60k)", metric: stage_1_done, in_table: C.3}
