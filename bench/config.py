@@ -122,10 +122,10 @@ ALGO_RULES = {
 RUN_RULES = {"progress": _BOOL}
 TASK_RULES = {"action_repeat": _COUNT, "frame_stack": _COUNT, "horizon": _COUNT,
               "max_episode_steps": _COUNT, "eval_max_episode_steps": _COUNT}
-PSL_RULES = {"stage_horizon": _COUNT, "control_steps": _COUNT, "rotation": _BOOL, "lift": _POSITIVE,
-             "cage_margin": _POSITIVE, "cage_points": _COUNT, "place_radius": _POSITIVE,
-             "place_height": _POSITIVE,
-             "push_distance": _POSITIVE, "slide_distance": _POSITIVE, "turn_angle": _POSITIVE}
+PSL_RULES = {"stage_horizon": _COUNT, "control_steps": _COUNT, "rotation": _BOOL,
+             "lift": _POSITIVE, "cage_margin": _POSITIVE, "cage_points": _COUNT,
+             "place_radius": _POSITIVE, "place_height": _POSITIVE, "push_distance": _POSITIVE,
+             "slide_distance": _POSITIVE, "turn_angle": _POSITIVE}
 SEQ_RULES = {"max_checks": _COUNT, "camera_size": ("int", (16, True), None, ">= 16"),
              "margin": _NON_NEGATIVE, "approach_height": _NON_NEGATIVE,
              "place_height": _NON_NEGATIVE, "standoff": _NON_NEGATIVE, "waypoint_step": _POSITIVE,

@@ -102,17 +102,15 @@ class Cameras:
         # The exit hook frees the GL contexts while EGL is still loaded, and holds this object
         # alive until close(): renderers freed by the garbage collector have hung a run.
         atexit.register(self.close)
-        self._options = {name: mujoco.MjvOption() for name in names}
-        if profile == "fast":
-            self._hide_own_links(model)
         # Sites are markers, not matter: RGB draws them (Meta-World's goal markers are policy
         # input), depth and segmentation do not (a depth sensor sees none; drawn, robosuite's
         # grip-site cylinder stood in a depth cloud as an obstacle under the hand).
-        self._matter_options = {}
-        for name, option in self._options.items():
-            matter = self._matter_options[name] = mujoco.MjvOption()
-            matter.geomgroup[:] = option.geomgroup
-            matter.sitegroup[:] = 0
+        self._options = {name: mujoco.MjvOption() for name in names}
+        self._matter_options = {name: mujoco.MjvOption() for name in names}
+        for option in self._matter_options.values():
+            option.sitegroup[:] = 0
+        if profile == "fast":
+            self._hide_own_links(model)
         self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1
 
     def _renderer(self, channel: str) -> mujoco.Renderer:
@@ -145,8 +143,9 @@ class Cameras:
                       and descends(model, model.geom_bodyid[g], root)
                       and not descends(model, model.geom_bodyid[g], mount)]
             model.geom_group[behind] = self.HIDDEN_GROUP
-        for name, option in self._options.items():
-            option.geomgroup[self.HIDDEN_GROUP] = int(model.cam_bodyid[self.ids[name]] == 0)
+        for options in (self._options, self._matter_options):
+            for name, option in options.items():
+                option.geomgroup[self.HIDDEN_GROUP] = int(model.cam_bodyid[self.ids[name]] == 0)
 
     def _draw(self, renderer, name, matter: bool = False):
         options = (self._matter_options if matter else self._options)[name]

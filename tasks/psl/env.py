@@ -298,12 +298,10 @@ def make_plan(cfg: dict) -> list:
 
 def check(cfg: dict) -> None:
     """What `task.method=psl` needs, checked before anything is written."""
-    horizon = cfg["psl"]["stage_horizon"]
-    if isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 1:
-        raise TaskConfigError(f"psl.stage_horizon must be an integer >= 1, got {horizon!r}")
-    steps = cfg["psl"]["control_steps"]
-    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
-        raise TaskConfigError(f"psl.control_steps must be an integer >= 1, got {steps!r}")
+    for key in ("stage_horizon", "control_steps"):
+        count = cfg["psl"][key]
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+            raise TaskConfigError(f"psl.{key} must be an integer >= 1, got {count!r}")
     if not isinstance(cfg["psl"]["rotation"], bool):
         raise TaskConfigError(f"psl.rotation must be true or false, got "
                               f"{cfg['psl']['rotation']!r}")
