@@ -186,7 +186,7 @@ def test_plan_straight_line_and_invalid_ends(kin, scene, wall):
 
 def test_plan_from_a_start_just_past_a_joint_limit(kin, scene, wall):
     """MuJoCo's soft limits let a joint pushed to its stop sit a little past it: OMPL refuses
-    such a start, so the planner starts inside the bounds and the path still begins at it."""
+    such a start, so the path begins at the nearest state inside the bounds."""
     q_a, q_b, cloud = wall
     kin.sync(scene.data)
     def ok(q):   # as the Sequencing module checks a state: collisions only, where the robot is
@@ -196,7 +196,8 @@ def test_plan_from_a_start_just_past_a_joint_limit(kin, scene, wall):
     assert ok(past) and not all(ok(q) for q in densify([past, q_b], 0.01))
     result = plan_path(kin, ok, past, q_b, seed=0)
     assert result.status == "exact"
-    np.testing.assert_array_equal(result.path[0], past)
+    np.testing.assert_array_equal(result.path[0], kin.inside(past))
+    assert result.path[0][6] == kin.upper[6]
     assert all(ok(q) for q in densify(result.path, 0.01))
 
 

@@ -211,6 +211,11 @@ class ArmKinematics:
     def arm_qpos(self, data: mujoco.MjData) -> np.ndarray:
         return np.array(data.qpos[self.qpos_adr])
 
+    def inside(self, q) -> np.ndarray:
+        """The nearest joints within the limits. MuJoCo's limits are soft: a joint pushed against
+        its stop sits a little past it (4-7 mrad on Meta-World's Sawyer after a learned grasp)."""
+        return np.clip(np.asarray(q, float), self.lower, self.upper)
+
     def fk(self, q, base_qpos=None) -> tuple[np.ndarray, np.ndarray]:
         """EE site position (3,) and rotation (3, 3) at arm joints q. `base_qpos`, if given,
         replaces the synced full qpos first."""
@@ -340,7 +345,7 @@ def solve_ik(kin: ArmKinematics, target_pos, target_rot=None, q_start=None,
     seeds = [np.asarray(q_start, float)] if q_start is not None else []
     seeds += [rng.uniform(kin.lower, kin.upper) for _ in range(restarts)]
     for q in seeds:
-        q = np.clip(q, kin.lower, kin.upper)
+        q = kin.inside(q)
         for _ in range(iters):
             pos, rot = kin.fk(q)
             err_pos = target_pos - pos
@@ -354,7 +359,7 @@ def solve_ik(kin: ArmKinematics, target_pos, target_rot=None, q_start=None,
             err = np.concatenate([err_pos, err_rot])[rows]
             dq = jac.T @ np.linalg.solve(jac @ jac.T + damping ** 2 * np.eye(len(err)), err)
             dq *= min(1.0, max_step / (np.abs(dq).max() + 1e-12))
-            q = np.clip(q + dq, kin.lower, kin.upper)
+            q = kin.inside(q + dq)
     return None
 
 
@@ -417,14 +422,9 @@ def _ompl_plan(kin: ArmKinematics, is_valid, q_start, q_goal, budget: int, plann
     # half of `resolution` so that the final check at `resolution` (other points) rarely disagrees.
     si.setStateValidityCheckingResolution(0.5 * resolution / space.getMaximumExtent())
     si.setup()
-    # OMPL refuses a start outside the bounds, and MuJoCo's soft limits let a joint pushed
-    # against its stop sit a little past it (~1 mrad on Meta-World's Sawyer after a grasp): plan
-    # from the nearest state inside; the path still begins at q_start (verified by the caller).
     start, goal = space.allocState(), space.allocState()
-    inside_start = np.clip(q_start, kin.lower, kin.upper)
-    inside_goal = np.clip(q_goal, kin.lower, kin.upper)
     for i in range(n):
-        start[i], goal[i] = float(inside_start[i]), float(inside_goal[i])
+        start[i], goal[i] = float(q_start[i]), float(q_goal[i])
     pdef = ob.ProblemDefinition(si)
     pdef.setStartAndGoalStates(start, goal)
     if planner == "bitstar":
@@ -451,13 +451,15 @@ def _ompl_plan(kin: ArmKinematics, is_valid, q_start, q_goal, budget: int, plann
 def plan_path(kin: ArmKinematics, is_valid: Validity, q_start, q_goal,
               max_checks: int = 20000, planner: str = "bitstar", seed: int = 0,
               resolution: float = 0.01) -> PlanResult:
-    """Collision-free joint path from q_start to q_goal; every point of `densify(path,
+    """Collision-free joint path from q_start to q_goal, both taken to the nearest state within
+    the joint limits (`kin.inside`: OMPL plans inside its bounds, and a start a few mrad past a
+    stop is one the arm reaches from where it stands); every point of `densify(path,
     resolution)` is valid. `max_checks` bounds the search; the shortcutting and the final
     verification of a found path spend a few more (all counted in `checks`)."""
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r}; valid: {', '.join(PLANNERS)}")
     t0 = time.perf_counter()
-    q_start, q_goal = np.asarray(q_start, float), np.asarray(q_goal, float)
+    q_start, q_goal = kin.inside(q_start), kin.inside(q_goal)
     checks = 0
 
     def counted(q) -> bool:

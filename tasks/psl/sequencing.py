@@ -192,7 +192,9 @@ class Sequencer:
         if seen.position(stage.object) is None:
             out["reason"] = f"{stage.object!r} not seen"
             return out
-        q_start = self.arm_q()
+        # Everything below starts where the planner will: past a soft joint stop, the points the
+        # arm touches there, not those it touched a few mrad away, must be dropped for it to leave.
+        q_start = self.kinematics.inside(self.arm_q())
         margin = self.seq["margin"]
         checker = PointCloudCollision(_untouched(scene_points, self.kinematics, q_start, margin),
                                       margin=margin)
