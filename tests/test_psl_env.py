@@ -1,6 +1,7 @@
 """The PSL env (task.method=psl): specs, the Sequencing hand-off, stage checks from vision, both
 execution modes, failures recorded in the episode, determinism and mid-episode resume, and the
 SayCan baseline solving a task end to end through it."""
+import mujoco
 import numpy as np
 import pytest
 import torch
@@ -211,6 +212,38 @@ def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
     scene.teleport(q + 0.2, carried=("asmbly_peg",))
     assert np.linalg.norm(data.xpos[wrench] - start) > 0.05   # it moved with the hand
     np.testing.assert_allclose(relative(), before, atol=1e-6)
+
+
+def test_a_start_past_a_soft_joint_stop_is_planned_from_inside_the_limits(monkeypatch):
+    """A learned grasp leaves Meta-World's Sawyer a few mrad past a soft stop. The planner starts
+    at the nearest joints inside the limits, so it is there that the points the arm touches are
+    dropped: dropped where it stood past the stop, they made the planner's start collide."""
+    from tasks.psl import sequencing
+    env, _ = make("metaworld/assembly")
+    env.reset()
+    seq = env.sequencer
+    kin, model, data = seq.kinematics, env.scene.model, env.scene.data
+    data.qpos[kin.qpos_adr[1]] = kin.upper[1] + 0.05
+    mujoco.mj_forward(model, data)
+    inside = kin.inside(seq.arm_q())
+    assert not np.array_equal(inside, seq.arm_q())
+    kin.sync(data)
+    # matter touching the arm where the planner starts, and only there (as the wrench's handle
+    # and the table under the fingers are after a grasp)
+    touched = kin.spheres(inside)[0]
+    scene_points = seq.perception.scene_points
+    monkeypatch.setattr(seq.perception, "scene_points", lambda views, exclude=(): np.vstack(
+        [scene_points(views, exclude=exclude), touched]))
+    starts, plan_path = [], sequencing.plan_path
+
+    def spy(kin, valid, q_start, q_goal, **kwargs):
+        starts.append((np.array(q_start), valid(q_start)))
+        return plan_path(kin, valid, q_start, q_goal, **kwargs)
+    monkeypatch.setattr(sequencing, "plan_path", spy)
+    out = seq.go_to(env.plan[0], held=None, rng=np.random.default_rng(0))
+    (start, start_valid), = starts
+    np.testing.assert_array_equal(start, inside)
+    assert start_valid and out["ok"], out["reason"]
 
 
 def test_a_sequencing_failure_ends_the_episode_and_is_recorded():
