@@ -58,6 +58,31 @@ def config_changes(old: DictConfig, new: DictConfig, prefix: str = "") -> list[s
     return changed
 
 
+_ABSENT = object()
+
+
+def added_at_default(old: DictConfig, new: DictConfig, keys: list[str]) -> list[str]:
+    """Of the changed `keys`, those the saved run's config lacks and this run has at the value
+    its task's, algorithm's and budget's own config files give: an option added to the code
+    after the run started, at its default (which, by this project's rule, is the behaviour from
+    before the option existed). The same key set on the command line stays a change."""
+    absent = [key for key in keys if OmegaConf.select(old, key, default=_ABSENT) is _ABSENT]
+    if not absent:
+        return []
+    choices = HydraConfig.get().runtime.choices
+    groups = [f"{group}={choice}" for group, choice in choices.items()
+              if group in ("task", "algo", "budget", "logger") and choice]
+    try:
+        defaults = hydra.compose(config_name="config", overrides=groups)
+    except Exception:   # noqa: BLE001 - no Hydra to compose with (a launcher worker): refuse
+        return []
+
+    def value(cfg, key):
+        found = OmegaConf.select(cfg, key, throw_on_resolution_failure=False)
+        return OmegaConf.to_container(found) if OmegaConf.is_config(found) else found
+    return [key for key in absent if value(defaults, key) == value(new, key)]
+
+
 # Settings of the machine (threads, progress) or of how results are reported and scheduled
 # (table, table_files, sweeps), not of the run: a run may resume with others.
 RESOURCE_KEYS = ("progress", "threads", "table", "table_files", "sweeps")
@@ -94,8 +119,14 @@ def main(cfg: DictConfig) -> None:
         sys.exit(2)
     saved = run_dir / "config.yaml"
     if saved.exists():  # resuming: the folder must hold this very run, not another config's
-        changed = [k for k in config_changes(OmegaConf.load(saved), OmegaConf.create(
-            OmegaConf.to_container(cfg, resolve=True))) if k.split(".")[0] not in RESOURCE_KEYS]
+        old = OmegaConf.load(saved)
+        new = OmegaConf.create(OmegaConf.to_container(cfg, resolve=True))
+        changed = [k for k in config_changes(old, new) if k.split(".")[0] not in RESOURCE_KEYS]
+        added = added_at_default(old, new, changed)
+        if added:
+            print(f"note: {run_dir} was started before {', '.join(added)} existed; resuming "
+                  "at their defaults", file=sys.stderr)
+            changed = [key for key in changed if key not in added]
         if changed:
             print(f"error: {run_dir} holds a run with a different config ({', '.join(changed)}); "
                   "pick another name=... or remove that folder", file=sys.stderr)

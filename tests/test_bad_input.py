@@ -153,6 +153,25 @@ def test_a_folder_holding_another_config_is_not_resumed(tmp_path):
     assert (run_dir / "eval.csv").read_text() == before
 
 
+def test_a_run_saved_before_an_option_existed_resumes_at_its_default_only(tmp_path):
+    from omegaconf import OmegaConf
+    run_dir = tmp_path / "run"
+    command = ("bench.train", "budget=smoke", "progress=false", f"hydra.run.dir={run_dir}")
+    assert run_cli(*command).returncode == 0
+    before = (run_dir / "eval.csv").read_text()
+    saved = OmegaConf.load(run_dir / "config.yaml")
+    del saved.algo["lr"]   # as if algo.lr had been added to the code after this run started
+    (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(saved))
+    result = run_cli(*command)
+    assert result.returncode == 0, result.stderr
+    assert f"note: {run_dir} was started before algo.lr existed" in result.stderr
+    assert (run_dir / "eval.csv").read_text() == before
+    (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(saved))
+    result = run_cli(*command, "algo.lr=0.5")   # not its default: another run
+    assert result.returncode == 2
+    assert "holds a run with a different config (algo.lr)" in result.stderr
+
+
 def test_incompatible_algorithm_is_rejected():
     from torchrl.data import Bounded, Categorical, Composite, Unbounded
 
