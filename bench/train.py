@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import hydra
+from hydra.core.global_hydra import GlobalHydra
 from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
@@ -63,23 +64,29 @@ _ABSENT = object()
 
 def added_at_default(old: DictConfig, new: DictConfig, keys: list[str]) -> list[str]:
     """Of the changed `keys`, those the saved run's config lacks and this run has at the value
-    its task's, algorithm's and budget's own config files give: an option added to the code
-    after the run started, at its default (which, by this project's rule, is the behaviour from
-    before the option existed). The same key set on the command line stays a change."""
+    the config files give them under this run's other overrides (its experiment's left out): an
+    option added to the code after the run started, at its default, which by this project's rule
+    keeps the behaviour from before the option existed. Set on the command line or by the
+    experiment, such a key stays a change."""
     absent = [key for key in keys if OmegaConf.select(old, key, default=_ABSENT) is _ABSENT]
-    if not absent:
+    if not absent or not GlobalHydra.instance().is_initialized():
         return []
     choices = HydraConfig.get().runtime.choices
-    groups = [f"{group}={choice}" for group, choice in choices.items()
-              if group in ("task", "algo", "budget", "logger") and choice]
-    try:
-        defaults = hydra.compose(config_name="config", overrides=groups)
-    except Exception:   # noqa: BLE001 - no Hydra to compose with (a launcher worker): refuse
-        return []
+    groups = {group: choices[group] for group in ("task", "algo", "budget", "logger")
+              if choices.get(group)}
+
+    def names(override: str, key: str) -> bool:   # the override sets key, a parent or a child
+        name = override.lstrip("+~").partition("=")[0]
+        return name == key or name.startswith(key + ".") or key.startswith(name + ".")
+    others = [override for override in HydraConfig.get().overrides.task
+              if override.lstrip("+~").partition("=")[0] not in (*groups, "experiment")
+              and not any(names(override, key) for key in absent)]
+    defaults = hydra.compose(config_name="config", overrides=[
+        *(f"{group}={choice}" for group, choice in groups.items()), *others])
 
     def value(cfg, key):
         found = OmegaConf.select(cfg, key, throw_on_resolution_failure=False)
-        return OmegaConf.to_container(found) if OmegaConf.is_config(found) else found
+        return OmegaConf.to_container(found, resolve=True) if OmegaConf.is_config(found) else found
     return [key for key in absent if value(defaults, key) == value(new, key)]
 
 
@@ -123,10 +130,10 @@ def main(cfg: DictConfig) -> None:
         new = OmegaConf.create(OmegaConf.to_container(cfg, resolve=True))
         changed = [k for k in config_changes(old, new) if k.split(".")[0] not in RESOURCE_KEYS]
         added = added_at_default(old, new, changed)
-        if added:
+        changed = [key for key in changed if key not in added]
+        if added and not changed:
             print(f"note: {run_dir} was started before {', '.join(added)} existed; resuming "
                   "at their defaults", file=sys.stderr)
-            changed = [key for key in changed if key not in added]
         if changed:
             print(f"error: {run_dir} holds a run with a different config ({', '.join(changed)}); "
                   "pick another name=... or remove that folder", file=sys.stderr)

@@ -166,9 +166,10 @@ class ArmKinematics:
         self.joint_names = list(joint_names)
         self.qpos_adr = model.jnt_qposadr[joints].copy()
         self.dof_adr = model.jnt_dofadr[joints].copy()
-        limited = model.jnt_limited[joints].astype(bool)
-        self.lower = np.where(limited, model.jnt_range[joints, 0], -np.pi)
-        self.upper = np.where(limited, model.jnt_range[joints, 1], np.pi)
+        self.limited = model.jnt_limited[joints].astype(bool)
+        # an unlimited joint's box, for IK's random restarts and clamping: one turn
+        self.lower = np.where(self.limited, model.jnt_range[joints, 0], -np.pi)
+        self.upper = np.where(self.limited, model.jnt_range[joints, 1], np.pi)
         self.site = model.site(ee_site).id
         self.ndof = len(joints)
 
@@ -212,9 +213,11 @@ class ArmKinematics:
         return np.array(data.qpos[self.qpos_adr])
 
     def inside(self, q) -> np.ndarray:
-        """The nearest joints within the limits. MuJoCo's limits are soft: a joint pushed against
-        its stop sits a little past it (4-7 mrad on Meta-World's Sawyer after a learned grasp)."""
-        return np.clip(np.asarray(q, float), self.lower, self.upper)
+        """The nearest joints within the limits (an unlimited joint as it is). MuJoCo's limits are
+        soft: a joint pushed against its stop sits a little past it (4-7 mrad on Meta-World's
+        Sawyer after a learned grasp)."""
+        q = np.asarray(q, float)
+        return np.where(self.limited, np.clip(q, self.lower, self.upper), q)
 
     def fk(self, q, base_qpos=None) -> tuple[np.ndarray, np.ndarray]:
         """EE site position (3,) and rotation (3, 3) at arm joints q. `base_qpos`, if given,
@@ -345,7 +348,7 @@ def solve_ik(kin: ArmKinematics, target_pos, target_rot=None, q_start=None,
     seeds = [np.asarray(q_start, float)] if q_start is not None else []
     seeds += [rng.uniform(kin.lower, kin.upper) for _ in range(restarts)]
     for q in seeds:
-        q = kin.inside(q)
+        q = np.clip(q, kin.lower, kin.upper)
         for _ in range(iters):
             pos, rot = kin.fk(q)
             err_pos = target_pos - pos
@@ -359,7 +362,7 @@ def solve_ik(kin: ArmKinematics, target_pos, target_rot=None, q_start=None,
             err = np.concatenate([err_pos, err_rot])[rows]
             dq = jac.T @ np.linalg.solve(jac @ jac.T + damping ** 2 * np.eye(len(err)), err)
             dq *= min(1.0, max_step / (np.abs(dq).max() + 1e-12))
-            q = kin.inside(q + dq)
+            q = np.clip(q + dq, kin.lower, kin.upper)
     return None
 
 
@@ -406,9 +409,12 @@ def _ompl_plan(kin: ArmKinematics, is_valid, q_start, q_goal, budget: int, plann
     n = kin.ndof
     space = ob.RealVectorStateSpace(n)
     bounds = ob.RealVectorBounds(n)
+    # an unlimited joint's bounds hold both ends (OMPL refuses a start or goal outside them)
+    low = np.where(kin.limited, kin.lower, np.minimum(kin.lower, np.minimum(q_start, q_goal)))
+    high = np.where(kin.limited, kin.upper, np.maximum(kin.upper, np.maximum(q_start, q_goal)))
     for i in range(n):
-        bounds.setLow(i, float(kin.lower[i]))
-        bounds.setHigh(i, float(kin.upper[i]))
+        bounds.setLow(i, float(low[i]))
+        bounds.setHigh(i, float(high[i]))
     space.setBounds(bounds)
     counter = [0]
 
