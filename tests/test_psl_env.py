@@ -193,6 +193,26 @@ def test_a_place_target_may_hold_to_its_own_height():
     assert env.cfg["psl"]["place_height"] > 0.02   # the default would have held at 2 cm
 
 
+def test_a_push_along_a_slide_ends_at_the_suites_own_distance():
+    # MW-Hammer's nail slides into its block: the mean of its points moves less than the nail
+    # (5 cm of it at ~7 cm of travel, where the stage used to end the episode); Meta-World's
+    # success is 9 cm, and the stage check follows the nail's rear face to it
+    env, _ = make("metaworld/hammer")
+    env.reset()
+    stage, scene = env.plan[1], env.scene
+    assert stage.operator == "push"
+    start = env.monitor.begin(stage, env.sequencer.snapshot())
+    nail = scene.model.joint("NailSlideJoint").qposadr[0]
+
+    def pushed(travel):
+        scene.data.qpos[nail] = travel
+        mujoco.mj_forward(scene.model, scene.data)
+        return env.monitor.holds(stage, start, env.sequencer.snapshot(), "red hammer", 1.0)
+
+    assert not pushed(0.0) and not pushed(0.08)
+    assert pushed(0.095)
+
+
 def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
     from tasks.manipulation import _frame, free_root
     env, _ = make("metaworld/assembly")

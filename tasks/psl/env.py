@@ -52,9 +52,13 @@ class StageMonitor:
         self.gripper_spheres = np.isin(model.geom_bodyid[kinematics.sphere_geom], below_wrist)
 
     def begin(self, stage, seen: Snapshot) -> dict:
-        """What a stage's check compares against: the object's pose when the stage began."""
+        """What a stage's check compares against: the object's pose when the stage began (and,
+        for a push along a slide, where its rear face stood)."""
         position = seen.position(stage.object)
-        return {"start": None if position is None else position.tolist()}
+        start = {"start": None if position is None else position.tolist()}
+        if stage.operator == "push" and self._slide_axis(stage) is not None:
+            start["rear"] = self._rear(stage, seen)
+        return start
 
     def holds(self, stage, start: dict, seen: Snapshot, held: str | None, gripper: float) -> bool:
         psl = self.psl
@@ -79,8 +83,37 @@ class StageMonitor:
             return False
         start_position = np.asarray(start["start"])
         if operator == "push":
-            return bool(np.linalg.norm((now - start_position)[:2]) > float(psl["push_distance"]))
+            # A target's own distance, if its data has one (from its suite's success condition).
+            distance = float(self.grounding[stage.object].get("push_distance",
+                                                              psl["push_distance"]))
+            if "rear" in start:   # pushed along a slide, into something that hides its front
+                rear = self._rear(stage, seen)
+                return bool(rear is not None and start["rear"] is not None
+                            and rear - start["rear"] > distance)
+            return bool(np.linalg.norm((now - start_position)[:2]) > distance)
         return self._articulated(stage, start_position, now)
+
+    def _slide_axis(self, stage) -> np.ndarray | None:
+        """The axis of the slide an object moves along, if its data names one (the joint's place
+        in the scene is the articulation's prior; its state is never read)."""
+        joint_name = self.grounding[stage.object].get("joint")
+        if joint_name is None:
+            return None
+        model = self.sequencer.scene.model
+        joint = model.joint(joint_name).id
+        if model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_SLIDE:
+            return None
+        return self.sequencer.scene.data.xaxis[joint].copy()
+
+    def _rear(self, stage, seen: Snapshot) -> float | None:
+        """Where the object's rear face stands along its slide (pushed towards +axis): the low
+        tail of its points' projections. The points' mean would move less than the object: what
+        slides into the block leaves the views (Meta-World's nail: the mean moved 0.05-0.06 m
+        while the nail went 0.07-0.08 m; the rear face within 2 mm)."""
+        points = seen.points(stage.object)
+        if not len(points):
+            return None
+        return float(np.percentile(points @ self._slide_axis(stage), 2))
 
     def _caged(self, points: np.ndarray) -> bool:
         """The gripper holds the object: enough of its points lie against the gripper's collision

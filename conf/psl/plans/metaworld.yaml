@@ -26,6 +26,9 @@ skills:
 # cube, 3 cm above the wrench, 5 cm above the hammer; planseqlearn/mnm/metaworld_mp_env.py):
 # from seq.approach_height's 8 cm the scripted grasp (algo=saycan) finished no grasp in 25 steps
 # on bin picking (0 of 5 episodes), from 2 cm 3 of 5.
+# push_distance: from Meta-World's success condition (NailSlideJoint > 0.09: the nail driven
+# 9 cm; §D.3.1 takes every threshold from the environment's success condition): at
+# psl.push_distance's 5 cm the stage ended, and with it the episode, with the nail ~7 cm in.
 # place_height: OURS, from Meta-World's success condition (the cube within 5 cm of the goal on
 # the blue bin's floor): the cube's estimated centre within 1 cm (z) of the bin's (the mean of
 # its walls' and floor's points) is the cube at rest on that floor; psl.place_height's 4 cm holds
@@ -58,7 +61,7 @@ tasks:
     saycan_plan: ["grasp hammer", "hit nail with hammer"]  # ours
     objects:
       "red hammer": {stage: hammer, bodies: [hammer], approach_height: 0.05}
-      "nail": {stage: nail, bodies: [nail_link], joint: NailSlideJoint}
+      "nail": {stage: nail, bodies: [nail_link], joint: NailSlideJoint, push_distance: 0.09}
   bin_picking:
     description: "move the cube in the red bin into the blue bin"
     plan: [["cube in red bin", "grasp"], ["blue bin", "place"]]
