@@ -69,7 +69,7 @@ psl:
   cage_points: 5       #     collision spheres, and the gripper is commanded closed
   place_radius: 0.05   # place: the held object within this (m, xy) of the target's centre ...
   place_height: 0.04   # ... and this (m, z): half the height the Sequencing module hangs it at
-  push_distance: 0.05  # push: moved this far (m, xy)
+  push_distance: 0.05  # push: moved this far (m, xy), unless the object's plan data sets its own
   slide_distance: 0.1  # open/close a slide: moved this far (m) along it
   turn_angle: 0.3      # open/close/turn a hinge: turned this far (rad)
   metrics: [stages_reached, stages_completed, seq_failed, seq_steps, learner_steps, seq_contacts]
