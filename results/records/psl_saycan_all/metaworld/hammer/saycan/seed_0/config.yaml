@@ -45,6 +45,8 @@ task:
     waypoint_tolerance: 0.01
   psl:
     stage_horizon: 50
+    control_steps: 1
+    rotation: true
     lift: 0.02
     cage_margin: 0.01
     cage_points: 5
@@ -144,6 +146,8 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 50
+  control_steps: 1
+  rotation: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5

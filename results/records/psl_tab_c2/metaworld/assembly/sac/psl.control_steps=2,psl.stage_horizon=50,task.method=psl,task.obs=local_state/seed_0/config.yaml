@@ -177,6 +177,18 @@ sweeps:
   algo: sac
   psl.stage_horizon: 50
   task: metaworld/assembly
+- task.method: psl
+  task.obs: local_state
+  algo: sac
+  psl.control_steps: 2
+  psl.stage_horizon: 50
+- task.method: psl
+  task.obs: local_state
+  algo: sac
+  psl.control_steps: 2
+  psl.stage_horizon: 50
+  budget.total_steps: 60000
+  task: metaworld/assembly
 - algo: saycan
   task.method: psl
   task.obs: local_state
@@ -247,6 +259,62 @@ table:
     metric: success_rate
 - task: metaworld/bin_picking
   algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner actions of 2 control steps, 50 per stage
+    (the official code''s Meta-World episode); the paper: DrQ-v2 on the wrist camera'
+  paper:
+    source: psl_appendix
+    table: C.2
+    method: PSL
+    task: MW-BinPick
+    metric: success_rate
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner actions of 2 control steps, 50 per stage
+    (the official code''s Meta-World episode); the paper: DrQ-v2 on the wrist camera'
+  paper:
+    source: psl_appendix
+    table: C.2
+    method: PSL
+    task: MW-Assembly
+    metric: success_rate
+- task: metaworld/hammer
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 20k learner actions of 2 control steps, 50 per stage
+    (the official code''s Meta-World episode); the paper: DrQ-v2 on the wrist camera'
+  paper:
+    source: psl_appendix
+    table: C.2
+    method: PSL
+    task: MW-Hammer
+    metric: success_rate
+- task: metaworld/assembly
+  algo: sac
+  variant: budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode, 60k)
+  metric: success_rate
+  comparable: false
+  note: 'SAC on local state at 60k learner actions of 2 control steps, 50 per stage
+    (the official code''s Meta-World episode); the paper: DrQ-v2 on the wrist camera'
+  paper:
+    source: psl_appendix
+    table: C.2
+    method: PSL
+    task: MW-Assembly
+    metric: success_rate
+- task: metaworld/bin_picking
+  algo: sac
   label: E2E (SAC, state)
   metric: success_rate
   comparable: false
@@ -506,5 +574,85 @@ table:
   algo: sac
   variant: psl.stage_horizon=50,task.method=psl,task.obs=local_state
   label: PSL (SAC, local state, 50 steps/stage)
+  metric: stage_1_done
+  in_table: C.3
+- task: metaworld/bin_picking
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  reach: converged
+  x: episodes
+  in_table: C.3
+- task: metaworld/bin_picking
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  reach: converged
+  x: env_steps
+  in_table: C.3
+- task: metaworld/bin_picking
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: stage_1_done
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  reach: converged
+  x: episodes
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  reach: converged
+  x: env_steps
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: stage_1_done
+  in_table: C.3
+- task: metaworld/hammer
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  reach: converged
+  x: episodes
+  in_table: C.3
+- task: metaworld/hammer
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: success_rate
+  reach: converged
+  x: env_steps
+  in_table: C.3
+- task: metaworld/hammer
+  algo: sac
+  variant: psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode)
+  metric: stage_1_done
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode, 60k)
+  metric: success_rate
+  reach: converged
+  x: episodes
+  in_table: C.3
+- task: metaworld/assembly
+  algo: sac
+  variant: budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state
+  label: PSL (SAC, local state, official MW episode, 60k)
   metric: stage_1_done
   in_table: C.3
