@@ -32,11 +32,13 @@ for family in tasks.FAMILIES:  # the simulators too: what each CLI run would imp
     tasks.family_module(family)
 
 
-def run_cli(module: str, *args, timeout=600, cwd=ROOT) -> subprocess.CompletedProcess:
+def run_cli(module: str, *args, timeout=600, cwd=ROOT, fresh=False) -> subprocess.CompletedProcess:
     """`python -m module *args` as a user runs it: its exit code, stdout and stderr. It runs in a
     fork of this process, which has imported torch, TorchRL, Hydra and every simulator already:
-    a fresh interpreter would spend ~4 s importing them for each of the suite's ~300 runs."""
-    if Path(cwd) != ROOT:
+    a fresh interpreter would spend ~4 s importing them for each of the suite's ~300 runs.
+    `fresh`: a new interpreter all the same, for a command that runs torch on several threads
+    (libgomp is not fork-safe: a pool the worker already started can hang the fork's)."""
+    if fresh or Path(cwd) != ROOT:
         return _run_interpreter(module, args, timeout, cwd)
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         pid = os.fork()

@@ -39,7 +39,8 @@ def test_perf_reaches_ours_only_through_the_seams():
 
 @pytest.mark.slow
 def test_perf_quick_writes_csv_and_markdown(tmp_path):
-    result = run_cli("bench.perf", "--quick", "--out", str(tmp_path), timeout=600)
+    # on every core's thread: in a fork of a pytest worker it once hung past 600 s (29 s alone)
+    result = run_cli("bench.perf", "--quick", "--out", str(tmp_path), timeout=600, fresh=True)
     assert result.returncode == 0, result.stderr[-2000:]
     table = pd.read_csv(tmp_path / "perf.csv")
     assert {"P1", "P2", "P3"} <= set(table.check)
