@@ -93,15 +93,16 @@ class StageMonitor:
             return bool(np.linalg.norm((now - start_position)[:2]) > distance)
         return self._articulated(stage, start_position, now)
 
-    def _slide_axis(self, stage) -> np.ndarray | None:
-        """The axis of the slide an object moves along, if its data names one (the joint's place
-        in the scene is the articulation's prior; its state is never read)."""
+    def _joint(self, stage) -> int | None:
+        """The id of the joint the stage's object moves on, if its data names one: the joint's
+        place in the scene is the articulation's prior; its state is never read."""
         joint_name = self.grounding[stage.object].get("joint")
-        if joint_name is None:
-            return None
-        model = self.sequencer.scene.model
-        joint = model.joint(joint_name).id
-        if model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_SLIDE:
+        return None if joint_name is None else self.sequencer.scene.model.joint(joint_name).id
+
+    def _slide_axis(self, stage) -> np.ndarray | None:
+        """The axis of the slide the stage's object moves along, if it moves on one."""
+        joint, model = self._joint(stage), self.sequencer.scene.model
+        if joint is None or model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_SLIDE:
             return None
         return self.sequencer.scene.data.xaxis[joint].copy()
 
@@ -128,11 +129,10 @@ class StageMonitor:
     def _articulated(self, stage, start, now) -> bool:
         """open / close / turn: how far the part moved about (hinge) or along (slide) its joint,
         whose place in the scene is the articulation's prior; never the joint's state."""
-        joint_name = self.grounding[stage.object].get("joint")
-        if joint_name is None:
+        joint = self._joint(stage)
+        if joint is None:
             return bool(np.linalg.norm(now - start) > float(self.psl["push_distance"]))
         model, data = self.sequencer.scene.model, self.sequencer.scene.data
-        joint = model.joint(joint_name).id
         anchor, axis = data.xanchor[joint], data.xaxis[joint]
         if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_SLIDE:
             moved = abs(float(np.dot(now - start, axis)))
