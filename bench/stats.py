@@ -230,8 +230,8 @@ def table_row_values(runs: pd.DataFrame, spec: dict) -> list[float]:
                 values += [float(tail.mean())] if len(tail) else []
         return values
     if "frame" not in spec:  # NaN: an arrival metric of a run that never arrived has no value
-        return [f[metric] for f in runs[runs.status == "completed"].final_metrics
-                if metric in f and not np.isnan(f[metric])]
+        done = runs[(runs.status == "completed") & ~before_arrival_rule(runs, metric)]
+        return [f[metric] for f in done.final_metrics if metric in f and not np.isnan(f[metric])]
     values = []
     for run_dir in runs[runs.status.isin(["completed", "interrupted"])].run_dir:
         curve = read_table(Path(run_dir) / "eval.csv")
@@ -269,6 +269,15 @@ def reached(runs: pd.DataFrame, spec: dict) -> float | None:
     return float(np.mean(hits))
 
 
+def before_arrival_rule(runs: pd.DataFrame, metric: str) -> pd.Series:
+    """Per run, whether its record predates its task's arrival rule for `metric`: other runs of
+    the task declare the metric as counting only the episodes that arrived, this one does not (its
+    value averages every episode). Such a run is left out of the metric's rows, never pooled."""
+    base = metric.partition("@")[0]
+    declared = runs.arrival_metrics.map(lambda names: base in names).astype(bool)
+    return ~declared if declared.any() else declared
+
+
 def arrival(runs: pd.DataFrame, spec: dict) -> float | None:
     """For a row of a metric that only counts episodes that arrived (the task's
     `arrival_metrics`), the fraction of final-evaluation episodes that did, over the row's
@@ -278,6 +287,7 @@ def arrival(runs: pd.DataFrame, spec: dict) -> float | None:
     metric, _, case = spec["metric"].partition("@")
     if "reach" in spec:
         return reached(runs, spec)
+    runs = runs[~before_arrival_rule(runs, metric)]
     if runs.empty or "frame" in spec or spec.get("from") == "train" \
             or metric not in runs.arrival_metrics.iloc[0]:
         return None

@@ -83,6 +83,28 @@ def test_a_run_that_never_arrived_has_no_time_to_goal(tmp_path):
     assert row.verdict == "indicative"   # two runs with a time: a number, not a verdict
 
 
+def test_records_from_before_the_arrival_rule_are_left_out_of_an_arrival_metric(tmp_path):
+    # HRL-pretrained's seeds 0-1 averaged the path length over every episode; seed 2 over the
+    # episodes that reached: pooling the three would set two protocols in one number
+    for seed, (length, reached) in enumerate([(9.0, 0.4), (8.0, 0.2), (2.0, 0.6)]):
+        write_run(tmp_path, "wbm_tab8_9", "kelo/whole_body", "hrl_pretrained", seed,
+                  {"ee_trajectory_length": length, "final_error": 0.1, "reached": reached},
+                  arrival_metrics=("ee_trajectory_length",), arrived_if="reached")
+        if seed < 2:   # an old record: its summary has no arrival declaration at all
+            summary = tmp_path / "wbm_tab8_9/kelo/whole_body/hrl_pretrained" / f"seed_{seed}" \
+                / "summary.json"
+            old = json.loads(summary.read_text())
+            del old["arrival_metrics"], old["arrived_if"]
+            summary.write_text(json.dumps(old))
+    table = reproduce.experiment_table("wbm_tab8_9", load_runs(tmp_path))
+    path = board_row(table, label="HRL-pretrained", metric="ee_trajectory_length")
+    assert path.n_seeds == 1 and path.iqm == pytest.approx(2.0)
+    assert path.arrival == pytest.approx(0.6) and path.verdict == "indicative"
+    assert "2 of 3 runs left out" in path.note
+    error = board_row(table, label="HRL-pretrained", metric="final_error")
+    assert error.n_seeds == 3 and "left out" not in error.note   # every episode, in every record
+
+
 class _TwoCaseEnv:
     """Episodes alternate between case 0 (arrives at t=5 s) and case 1 (times out at 12 s)."""
 
