@@ -63,6 +63,8 @@ psl:
                      # official code's Meta-World runs use 2 (and 100 learner steps an episode)
   rotation: true     # the learner's action turns the hand (the suite's own action, as the official
                      # code's OSC pose); false: position and gripper, the Sequencing's orientation held
+  end_at_last_stage: true  # the episode ends when the last stage's check holds; false: the learner
+                     # acts on in the last stage to its horizon (the official code's fixed-length episodes)
   # Stage termination from the estimated poses (§D.3.1); thresholds as the suites' own checks use them.
   lift: 0.02           # grasp: the object rose this much (m) since the stage began ...
   cage_margin: 0.01    # ... at least cage_points of its points lie within this (m) of the gripper's

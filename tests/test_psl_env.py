@@ -290,6 +290,21 @@ def test_a_stage_out_of_steps_ends_the_episode_and_is_recorded():
     assert td["stage_1_done"].item() == 0 and td["stage_2_done"].item() == 0
 
 
+@pytest.mark.parametrize("end_at_last_stage", [True, False])
+def test_the_last_stage_ends_the_episode_or_runs_to_its_horizon(end_at_last_stage):
+    # false: the official code's fixed-length episode, the learner acting on past the last stage
+    env, _ = make("robosuite/lift", f"psl.end_at_last_stage={str(end_at_last_stage).lower()}")
+    env.monitor.holds = lambda *args: True   # the grasp's check holds at the first action
+    td, still = env.reset(), torch.zeros(env.action_spec.shape)
+    last = 1 if end_at_last_stage else env.stage_horizon
+    for step in range(1, last + 1):
+        td = env.step(td.set("action", still))["next"]
+        assert td["done"].item() == (step == last)
+        assert td["stages_completed"].item() == 1 and td["stage_1_done"].item() == 1
+    assert td["truncated"].item() and not td["terminated"].item()
+    assert td["learner_steps"].item() == last
+
+
 def test_a_planning_failure_never_crashes_a_run(tmp_path):
     run = tmp_path / "run"
     result = run_cli("bench.train", "task=robosuite/lift", *PSL, "algo=saycan", "seq.back_off=[]",

@@ -156,6 +156,7 @@ class PSLEnv(SceneTask):
         self.grounding = plan_data.load(family)["tasks"][name]["objects"]
         self.local_state = cfg["obs"] == "local_state"
         self.stage_horizon = int(cfg["psl"]["stage_horizon"])
+        self.end_at_last_stage = bool(cfg["psl"].get("end_at_last_stage", True))
         # The learner's action: the suite's own ([position, rotation, gripper] on robosuite and
         # Kitchen, as the official code's OSC pose), or with psl.rotation=false position and
         # gripper only, a zero rotation command: the hand keeps the orientation it has (the
@@ -242,7 +243,9 @@ class PSLEnv(SceneTask):
         self.track_stages()
         seen = self.sequencer.snapshot()
         stage = self.plan[min(ep.stage, len(self.plan) - 1)]
-        holds = not ep.ended and self.monitor.holds(stage, ep.start, seen, ep.held, ep.gripper)
+        finished = ep.stage == len(self.plan)   # acting on past the last stage (below)
+        holds = not (ep.ended or finished) and \
+            self.monitor.holds(stage, ep.start, seen, ep.held, ep.gripper)
         # What the stage checks said this step, beside the simulator's own flag (bench.psl_checks).
         simulator = bool(ep.flags[ep.stage]) if ep.stage < len(ep.flags) else None
         self.stage_check = {"stage": ep.stage, "vision": holds, "simulator": simulator}
@@ -253,7 +256,13 @@ class PSLEnv(SceneTask):
             ep.held = stage.object if stage.operator == "grasp" else None
             ep.stage += 1
             if ep.stage == len(self.plan):
-                ep.ended = True
+                # The official code's episodes have a fixed length (Meta-World: 100 actions;
+                # the learner acts on after the last stage): with psl.end_at_last_stage=false the
+                # last stage runs to its horizon, and a success earns its reward as long as it
+                # lasts. Ended here, the critic only guesses what a success state is worth from
+                # the states before it (MW-Assembly: the wrench held over the peg, at hovering's
+                # value, where lowering it takes 3 actions at a third of hovering's reward).
+                ep.ended = self.end_at_last_stage
             else:
                 self._enter_stage()   # perceives again, from where the robot now stands
                 seen = None
