@@ -38,7 +38,7 @@ sweeps:
   # ... and with its fixed-length episode: the last stage runs to its horizon (the official code
   # ends an episode only at its path length, success or not)
   - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
-     psl.end_at_last_stage: "false"}
+     psl.end_at_last_stage: "False"}
   # ... and on assembly for 60k learner actions (~80 min on one core here)
   - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
      budget.total_steps: 60000, task: metaworld/assembly}
@@ -81,15 +81,15 @@ table:
      label: "PSL (SAC, local state, official MW episode)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
-  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage, the last stage run to its horizon (the official code's fixed-length Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-BinPick, metric: success_rate}}
-  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage, the last stage run to its horizon (the official code's fixed-length Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage, the last stage run to its horizon (the official code's fixed-length Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
@@ -192,21 +192,21 @@ table:
      label: "PSL (SAC, local state, official MW episode, 60k)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: "budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, 60k)", metric: stage_1_done, in_table: C.3}
-  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
-  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/bin_picking, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: stage_1_done, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
-  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/assembly, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: stage_1_done, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
-  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=false,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+  - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: stage_1_done, in_table: C.3}
