@@ -76,6 +76,10 @@ class SAC(Algorithm):
         self.log_alpha = torch.nn.Parameter(torch.tensor(math.log(float(cfg["alpha_init"]))))
         self.target_entropy = -float(act_dim)
         self.gamma = float(cfg["gamma"])
+        # Rewards are learnt from scaled by this (the record's returns stay the task's): Meta-World
+        # pays 10 a step at success, and Q-targets near 10 / (1 - gamma) swung the critic's loss
+        # from ~5 to 100-750 within 2k updates of the first successes (PSL MW-Assembly).
+        self.reward_scale = float(cfg.get("reward_scale") or 1.0)
         self.polyak_weight = 1 - (1 - float(cfg["tau"]))   # SoftUpdate's, to the last bit
         lr = float(cfg["lr"])
         self.optimizers = {
@@ -153,7 +157,8 @@ class SAC(Algorithm):
             next_q = self.twin_q(self.q_target, next_obs, next_action)
             next_value = (next_q - alpha * next_log_prob.unsqueeze(-1)).min(0)[0]
             alive = (~sample["next", "terminated"]).int()
-            target = (sample["next", "reward"] + self.gamma * alive * next_value).squeeze(-1)
+            reward = sample["next", "reward"] * self.reward_scale
+            target = (reward + self.gamma * alive * next_value).squeeze(-1)
         q = self.twin_q(self.q_params, obs, action).squeeze(-1)
         loss_qvalue = torch.nn.functional.mse_loss(q, target.expand_as(q),
                                                    reduction="none").sum(0).mean()

@@ -106,7 +106,7 @@ ALGO_RULES = {
     "gae_lambda": _PROBABILITY, "clip_epsilon": _POSITIVE, "entropy_coeff": _NON_NEGATIVE,
     "value_coeff": _NON_NEGATIVE, "max_grad_norm": _POSITIVE,
     "grad_clip": _OPTIONAL_POSITIVE,
-    "updates_per_step": _POSITIVE, "stddev_clip": _POSITIVE,
+    "updates_per_step": _POSITIVE, "stddev_clip": _POSITIVE, "reward_scale": _POSITIVE,
     "reward_clip": _OPTIONAL_POSITIVE, "clip_value": _OPTIONAL_POSITIVE,
     "batch_size": _COUNT, "minibatch_size": _COUNT, "frames_per_batch": _COUNT,
     "buffer_size": _COUNT, "epochs": _COUNT, "nstep": _COUNT, "hidden_dim": _COUNT,

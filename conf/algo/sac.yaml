@@ -9,6 +9,7 @@ buffer_size: 1000000
 learning_starts: 5000        # uniform random actions before learning (CleanRL: 5e3)
 updates_per_step: 1.0
 alpha_init: 1.0
+reward_scale: 1.0            # rewards are learnt from multiplied by this (returns are recorded unscaled)
 # CleanRL's variant sets these (conf/algo/sac_cleanrl.yaml); null / 1: as SB3
 q_lr: null                   # Q-networks' learning rate (null: lr)
 alpha_lr: null               # temperature's learning rate (null: lr)
