@@ -39,6 +39,10 @@ sweeps:
   # ends an episode only at its path length, success or not)
   - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
      psl.end_at_last_stage: "False"}
+  # ... and on assembly with SAC's rewards scaled by 0.1 (its critic's loss went from ~5 to
+  # 100-750 within 2k updates of the first successes at 10 a step)
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
+     psl.end_at_last_stage: "False", algo.reward_scale: 0.1, task: metaworld/assembly}
   # ... and on assembly for 60k learner actions (~80 min on one core here)
   - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
      budget.total_steps: 60000, task: metaworld/assembly}
@@ -93,6 +97,10 @@ table:
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner actions of 2 control steps, 50 per stage, the last stage run to its horizon (the official code's fixed-length Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
+  - {task: metaworld/assembly, algo: sac, variant: "algo.reward_scale=0.1,psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, fixed length, rewards x0.1)", metric: success_rate, comparable: false,
+     note: "as the fixed-length row, SAC learning from rewards x0.1; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
   - {task: metaworld/assembly, algo: sac, variant: "budget.total_steps=60000,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, 60k)", metric: success_rate, comparable: false,
      note: "SAC on local state at 60k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
@@ -210,3 +218,5 @@ table:
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
   - {task: metaworld/hammer, algo: sac, variant: "psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/assembly, algo: sac, variant: "algo.reward_scale=0.1,psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, fixed length, rewards x0.1)", metric: stage_1_done, in_table: C.3}

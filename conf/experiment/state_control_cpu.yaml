@@ -1,7 +1,8 @@
 # @package _global_
 # SAC and PPO from state against published numbers: gymnasium HalfCheetah-v5 at 100k steps and
 # DMC cartpole_swingup (state) at 100k simulator steps = 50k agent steps at action repeat 2 (the
-# tasks' budget=cpu), one seed on this 2-core machine. Published values at these step counts are
+# tasks' budget=cpu), 3 seeds (SAC: ~19 min a seed on cartpole_swingup, ~47 min on HalfCheetah,
+# on one core here; PPO 3-6 min). Published values at these step counts are
 # rare; the table pairs each run with the nearest citable one (see `table:`). Run it with
 #   python -m bench.reproduce experiment=state_control_cpu
 defaults:
@@ -14,7 +15,7 @@ hydra:
     params:
       task: gym/half_cheetah,dmc/cartpole_swingup
       algo: sac,ppo
-      seed: 0
+      seed: 0,1,2
 
 # Only CURL's State SAC is published at our step count (100k simulator steps on DMC). The
 # HalfCheetah and PPO references in results/reference/paper_tables.csv are at 1M steps, ten times
