@@ -76,9 +76,9 @@ class SAC(Algorithm):
         self.log_alpha = torch.nn.Parameter(torch.tensor(math.log(float(cfg["alpha_init"]))))
         self.target_entropy = -float(act_dim)
         self.gamma = float(cfg["gamma"])
-        # Rewards are learnt from scaled by this (the record's returns stay the task's): Meta-World
-        # pays 10 a step at success, and Q-targets near 10 / (1 - gamma) swung the critic's loss
-        # from ~5 to 100-750 within 2k updates of the first successes (PSL MW-Assembly).
+        # Rewards are learnt from scaled by this (the record's returns stay the task's). Meta-World
+        # pays 10 a step at success: on PSL MW-Assembly the critic's loss went from ~5 to 100-750
+        # within 2k updates of the first successes (at 0.1 the grasp still came and went).
         self.reward_scale = float(cfg.get("reward_scale") or 1.0)
         self.polyak_weight = 1 - (1 - float(cfg["tau"]))   # SoftUpdate's, to the last bit
         lr = float(cfg["lr"])
