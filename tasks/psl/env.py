@@ -256,12 +256,11 @@ class PSLEnv(SceneTask):
             ep.held = stage.object if stage.operator == "grasp" else None
             ep.stage += 1
             if ep.stage == len(self.plan):
-                # The official code's episodes have a fixed length (Meta-World: 100 actions;
-                # the learner acts on after the last stage): with psl.end_at_last_stage=false the
-                # last stage runs to its horizon, and a success earns its reward as long as it
-                # lasts. Ended here, the critic only guesses what a success state is worth from
-                # the states before it (MW-Assembly: the wrench held over the peg, at hovering's
-                # value, where lowering it takes 3 actions at a third of hovering's reward).
+                # The official code's episodes have a fixed length (Meta-World: 100 actions; the
+                # learner acts on after the last stage): with psl.end_at_last_stage=false the
+                # last stage runs to its horizon, and a success earns its reward while it lasts
+                # (ended here, its one step is all the critic sees of it). On MW-Assembly it did
+                # not help SAC at 20k actions: 0.0 on 3 seeds either way.
                 ep.ended = self.end_at_last_stage
             else:
                 self._enter_stage()   # perceives again, from where the robot now stands
