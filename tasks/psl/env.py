@@ -260,7 +260,7 @@ class PSLEnv(SceneTask):
                 # learner acts on after the last stage): with psl.end_at_last_stage=false the
                 # last stage runs to its horizon, and a success earns its reward while it lasts
                 # (ended here, its one step is all the critic sees of it). On MW-Assembly it did
-                # not help SAC at 20k actions: 0.0 on 3 seeds either way.
+                # not help SAC at 20k actions: 0.0 on 3 seeds (ended here: 0.0 and 0.1 on 2).
                 ep.ended = self.end_at_last_stage
             else:
                 self._enter_stage()   # perceives again, from where the robot now stands
