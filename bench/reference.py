@@ -18,8 +18,8 @@ from bench.config import CONF_DIR
 from bench.stats import (
     CONVERGED,
     arrival,
-    before_arrival_rule,
     estimate,
+    left_out_before_arrival_rule,
     runs_for_row,
     table_row_values,
     variant_text,
@@ -191,13 +191,10 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
            "verdict": verdict(goal, ref.value if ref else None, est.iqm_ci if est else None,
                               len(values), ref.interval if ref else None, comparable),
            "note": spec.get("note", "")}
-    final = mine[mine.status == "completed"]
-    older = (int(before_arrival_rule(final, spec["metric"]).sum())
-             if not {"frame", "reach"} & spec.keys() and spec.get("from") != "train" else 0)
-    if older:   # left out by table_row_values
+    if older := left_out_before_arrival_rule(mine, spec):
         row["note"] = "; ".join(filter(None, [row["note"], (
-            f"{older} of {len(final)} runs left out: their records predate the arrival rule "
-            f"(their value averages every episode)")]))
+            f"{older} of {(mine.status == 'completed').sum()} runs left out: their records "
+            f"predate the arrival rule (their value averages every episode)")]))
     if spec.get("reference_only"):   # a method this suite does not run: the paper's number only
         row["verdict"], row["note"] = "reference_only", spec["reference_only"]
     elif mine.empty:   # nothing of this config ran (yet), with a paper value or without

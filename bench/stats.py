@@ -278,6 +278,14 @@ def before_arrival_rule(runs: pd.DataFrame, metric: str) -> pd.Series:
     return ~declared if declared.any() else declared
 
 
+def left_out_before_arrival_rule(runs: pd.DataFrame, spec: dict) -> int:
+    """How many of a row's completed runs `table_row_values` leaves out of its final metric for
+    predating the arrival rule (0 for curve points, `reach:` and training rows: none is)."""
+    if {"frame", "reach"} & spec.keys() or spec.get("from") == "train":
+        return 0
+    return int(before_arrival_rule(runs[runs.status == "completed"], spec["metric"]).sum())
+
+
 def arrival(runs: pd.DataFrame, spec: dict) -> float | None:
     """For a row of a metric that only counts episodes that arrived (the task's
     `arrival_metrics`), the fraction of final-evaluation episodes that did, over the row's
