@@ -88,7 +88,29 @@ def box(low, high) -> Bounded:
 DONE_KEYS = ("done", "terminated", "truncated")
 
 
-class Task(EnvBase):
+class LeanStep:
+    """TorchRL's `step`, `step_mdp` and `maybe_reset` in one pass, for the training loop's every
+    step, in an env whose `_lean_step(tensordict)` returns the step's outputs whole: every output
+    and done key in its spec's shape and dtype, the reward among them. A `Task`'s `_step` does,
+    and so does a TransformedEnv's over such a base env. EnvBase's path checks, reshapes and
+    walks keys around that; this gives the same transition and carry, key for key and bit for
+    bit (tests/test_task_contract.py holds the two side by side). An episode's end takes
+    TorchRL's own reset path."""
+
+    def _lean_step(self, tensordict):
+        return self._step(tensordict)
+
+    def step_and_maybe_reset(self, tensordict):
+        out = self._lean_step(tensordict)
+        tensordict._set_str("next", out, validated=True, inplace=False, non_blocking=False)
+        carry = tensordict.exclude("next", *out.keys())   # the policy's keys and the action
+        carry.update(out.exclude("reward"))                # observations and done flags
+        if out._get_str("done", None).any():
+            carry = self.maybe_reset(carry)
+        return tensordict, carry
+
+
+class Task(LeanStep, EnvBase):
     """A hand-written task as a TorchRL env. The base owns the episode clock, the horizon, action
     repeat, done / terminated / truncated, seeding, the evaluation cases and resume; a subclass
     writes its dynamics:
@@ -135,7 +157,7 @@ class Task(EnvBase):
             sizes = [int(np.prod(shape, dtype=np.int64)) for _, shape in keys]
             bounds = np.cumsum([0, *sizes]).tolist()
             self._layout.append((torch.empty((), dtype=dtype).numpy().dtype, sizes,
-                                 [(key, shape, bounds[i], bounds[i + 1])
+                                 [(key, torch.Size(shape), bounds[i], bounds[i + 1])
                                   for i, (key, shape) in enumerate(keys)]))
         self._set_seed(seed)
 
@@ -210,10 +232,11 @@ class Task(EnvBase):
             for key, _, start, stop in keys:   # observe() gives every output
                 buffer[start:stop] = np.ravel(values[key])
             for (key, shape, _, _), piece in zip(keys, torch.from_numpy(buffer).split(sizes)):
-                out[key] = piece.view(shape)
+                out[key] = piece if piece.shape == shape else piece.view(shape)
         if reward is None:   # a reset reports no reward
             del out["reward"]
-        return TensorDict(out, batch_size=[])
+        # every value is a fresh CPU tensor of the spec's shape: nothing for TensorDict to check
+        return TensorDict._new_unsafe(out, batch_size=torch.Size([]))
 
     # --------------------------------------------------------------------------------- resume
     def get_state(self) -> dict:
@@ -249,7 +272,7 @@ def set_mujoco_state(model, data, state: np.ndarray) -> None:
 
 
 # --------------------------------------------------------------------------------- wrappers
-class Resumable(TransformedEnv):
+class Resumable(LeanStep, TransformedEnv):
     """An env under TorchRL transforms, resumable mid-episode: the transforms' own state (a frame
     stack's buffer) is saved beside the base env's. A plain TransformedEnv cannot be: EnvBase's
     own `set_state` shadows the base env's. Attributes the transforms lack are the base env's."""

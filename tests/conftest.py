@@ -20,6 +20,9 @@ sys.path.insert(0, str(ROOT))
 # a process that has rendered has none, and its first render waits for them forever. Rendering on
 # the calling thread keeps every fork below able to render (the images are the same).
 os.environ.setdefault("LP_NUM_THREADS", "0")
+# Mesa's shader disk cache writes from a thread of its own: a fork taken while that thread holds
+# its queue's lock renders into a deadlock (seen: the PSL chaining test hung under `-n 1`).
+os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
 
 import bench.train  # noqa: F401 - preloaded: every forked CLI run starts with it imported
 import tasks

@@ -15,7 +15,7 @@ from torchrl.envs.utils import check_env_specs
 import algos
 import bench.runner
 import tasks
-from tasks.base import Task, box, vector
+from tasks.base import LeanStep, Task, box, vector
 from tests.conftest import compose_cfg
 
 
@@ -121,3 +121,39 @@ def test_every_compatible_algorithm_trains_and_resumes_exactly(tmp_path, monkeyp
     assert resumed["status"] == "completed"
     columns = lambda run: pd.read_csv(run / "eval.csv").drop(columns=["wall_s"])
     pd.testing.assert_frame_equal(columns(tmp_path / "killed"), columns(tmp_path / "whole"))
+
+
+# A short horizon, so that the side-by-side walk below crosses several resets.
+LEAN_STEP_TASKS = {"toy": (), "ur10/reach": ("task.max_episode_steps=12",),
+                   "kelo/navigation": ("task.max_episode_steps=15",),
+                   "metaworld/assembly": ("task.horizon=10",),
+                   "gym/hopper": (),   # falls within a few dozen random steps: terminated
+                   "dmc/cartpole_swingup": ("task.max_episode_steps=12",),
+                   "dmc/cartpole_balance:fixed": ("task.max_episode_steps=6", "task.obs=fixed")}
+
+
+@pytest.mark.parametrize("name", sorted(LEAN_STEP_TASKS))
+def test_the_lean_step_gives_torchrls_transition_and_carry_bit_for_bit(name):
+    """Task.step_and_maybe_reset (the training loop's path) against EnvBase's own, on two copies
+    of one seeded env fed the same actions: every key and value of every transition and carry,
+    resets included, with a key the policy wrote riding along as a learner's would."""
+    from torchrl.envs import EnvBase
+    cfg = (toy_cfg(True, "random").task if name == "toy"
+           else compose_cfg(f"task={name.split(':')[0]}", *LEAN_STEP_TASKS[name]).task)
+    ours, torchrls = tasks.make(cfg, seed=3), tasks.make(cfg, seed=3)
+    assert type(ours).step_and_maybe_reset is LeanStep.step_and_maybe_reset
+    torch.manual_seed(0)
+    actions = [ours.action_spec.rand() for _ in range(60)]
+    carry_ours, carry_torchrl, resets = ours.reset(), torchrls.reset(), 0
+    for step, action in enumerate(actions):
+        for carry in (carry_ours, carry_torchrl):
+            carry["action"], carry["policy_extra"] = action.clone(), torch.tensor([float(step)])
+        transition_ours, carry_ours = ours.step_and_maybe_reset(carry_ours)
+        transition_torchrl, carry_torchrl = EnvBase.step_and_maybe_reset(torchrls, carry_torchrl)
+        for got, want in ((transition_ours, transition_torchrl), (carry_ours, carry_torchrl)):
+            assert set(got.keys(True, True)) == set(want.keys(True, True))
+            for key in want.keys(True, True):
+                assert got[key].dtype == want[key].dtype and got[key].shape == want[key].shape
+                assert torch.equal(got[key], want[key]), (step, key)
+        resets += int(transition_torchrl["next", "done"].any())
+    assert resets >= 2
