@@ -24,7 +24,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import torch
-from tensordict import TensorDict
+from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import CatFrames, EnvBase, SerialEnv, TransformedEnv
 
@@ -102,9 +102,13 @@ class LeanStep:
 
     def step_and_maybe_reset(self, tensordict):
         out = self._lean_step(tensordict)
+        # step_mdp: the policy's keys and the action stay, the step's outputs but its reward come
+        # in (sub-tensordicts copied, as step_mdp copies them)
+        carry = {key: value.copy() if isinstance(value, TensorDictBase) else value
+                 for key, value in tensordict.items() if key != "next" and key not in out}
+        carry.update((key, value) for key, value in out.items() if key != "reward")
+        carry = TensorDict._new_unsafe(carry, batch_size=tensordict.batch_size)
         tensordict._set_str("next", out, validated=True, inplace=False, non_blocking=False)
-        carry = tensordict.exclude("next", *out.keys())   # the policy's keys and the action
-        carry.update(out.exclude("reward"))                # observations and done flags
         if out._get_str("done", None).any():
             carry = self.maybe_reset(carry)
         return tensordict, carry

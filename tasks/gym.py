@@ -7,6 +7,8 @@ The episode limit is gymnasium's own (TimeLimit, 1000 steps), reported as trunca
 from __future__ import annotations
 
 import gymnasium
+import torch
+from tensordict import TensorDict
 from torchrl.envs import DoubleToFloat, GymWrapper
 
 from tasks import TaskConfigError, plain
@@ -38,6 +40,26 @@ class GymTask(GymWrapper):
             self._env.set_wrapper_attr(name, value)
 
 
+class GymEnv(Resumable):
+    """What `make` builds: TorchRL's gymnasium wrapper under DoubleToFloat, with the training
+    step written out. Their spec lookups and conversions cost ~3x HalfCheetah's own step; here
+    the same values (float32 observation, float32 reward, done = terminated | truncated) come
+    from the gymnasium env directly, bit for bit (tests/test_task_contract.py). Evaluation,
+    resets and resume take TorchRL's path."""
+
+    def _lean_step(self, tensordict):
+        action = tensordict.get("action").numpy()
+        obs, reward, terminated, truncated, _ = self.base_env._env.step(action)
+        terminated, truncated = bool(terminated), bool(truncated)
+        done, terminated, truncated = torch.tensor(
+            [terminated or truncated, terminated, truncated]).split(1)
+        return TensorDict._new_unsafe({
+            "observation": torch.as_tensor(obs).to(torch.float32),
+            "reward": torch.tensor([reward], dtype=torch.float32),
+            "done": done, "terminated": terminated, "truncated": truncated},
+            batch_size=torch.Size([]))
+
+
 def mujoco_env_ids() -> list[str]:
     return sorted(env_id for env_id, spec in gymnasium.registry.items()
                   if isinstance(spec.entry_point, str)
@@ -55,6 +77,6 @@ def info(cfg: dict) -> TaskInfo:
 
 
 def make(cfg, seed: int, evaluation: bool = False):
-    env = Resumable(GymTask(gymnasium.make(plain(cfg)["env_id"])), [DoubleToFloat()])
+    env = GymEnv(GymTask(gymnasium.make(plain(cfg)["env_id"])), [DoubleToFloat()])
     env.set_seed(seed)
     return env
