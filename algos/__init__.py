@@ -120,6 +120,16 @@ def polyak(target_params: list, online_params: list, tau: float) -> None:
         torch._foreach_lerp_(target_params, online_params, tau)
 
 
+def safe_tanh(x: torch.Tensor) -> torch.Tensor:
+    """TorchRL's safetanh_noeps (tanh kept off +-1, with tanh's gradient). Where no gradient is
+    asked for (acting), its forward's two ops alone: the autograd Function around them costs
+    more than they do on a single observation."""
+    if x.requires_grad and torch.is_grad_enabled():
+        return safetanh_noeps(x)
+    limit = 1.0 - torch.finfo(x.dtype).resolution
+    return x.tanh().clamp(-limit, limit)
+
+
 class TanhGaussian:
     """TorchRL's TanhNormal (safe tanh, then an affine map onto the action bounds when they are
     not (-1, 1)) for drawing and scoring actions, written out on tensors: the same ops in the same
@@ -135,7 +145,7 @@ class TanhGaussian:
         """An action drawn by reparameterisation and its log-probability (`rsample_and_log_prob`;
         even the order of the ops is its own: it fixes the order gradients are summed in)."""
         pre_tanh = loc + torch.empty_like(loc).normal_() * scale
-        action = self._onto_bounds(safetanh_noeps(pre_tanh))
+        action = self._onto_bounds(safe_tanh(pre_tanh))
         return action, self._draw_log_prob(pre_tanh, loc, scale)
 
     def draw_log_prob(self, loc: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
@@ -172,7 +182,7 @@ class TanhGaussian:
 
     def mode(self, loc: torch.Tensor) -> torch.Tensor:
         """The squashed mean (`deterministic_sample`)."""
-        return self._onto_bounds(safetanh_noeps(loc))
+        return self._onto_bounds(safe_tanh(loc))
 
     def _onto_bounds(self, action: torch.Tensor) -> torch.Tensor:
         return action if self.squash is None else self.squash[0] + self.squash[1] * action
