@@ -6,9 +6,12 @@ each a config value. Frames stay uint8 channels-first; learners scale them.
 from __future__ import annotations
 
 import dm_env
+import numpy as np
+import torch
 from dm_control import suite
 from dm_control.rl import control
 from dm_control.suite.wrappers import pixels
+from tensordict import TensorDict
 from torchrl.envs import CatTensors, DoubleToFloat, PermuteTransform
 from torchrl.envs.libs.dm_control import DMControlWrapper
 
@@ -86,6 +89,29 @@ class DMCWrapper(DMControlWrapper):
         env._step_count, env._reset_next_step = state["step_count"], state["reset_next_step"]
 
 
+class StateEnv(Resumable):
+    """What `make` builds from state: TorchRL's wrapper under CatTensors and DoubleToFloat, with
+    the training step written out. Their spec lookups and key walks cost more than cartpole's own
+    step; here the same values (the observation's keys in CatTensors' sorted order, float32, the
+    float32 reward, LAST with discount 1 as truncation) come from the dm_env step directly, bit
+    for bit (tests/test_task_contract.py). Evaluation, resets and resume take TorchRL's path."""
+
+    def _lean_step(self, tensordict):
+        time_step = self.base_env._env.step(tensordict.get("action").numpy())
+        concatenated = self.transform[0].in_keys   # CatTensors' order
+        truncated = time_step.last() and bool(np.isclose(time_step.discount, 1))
+        terminated = time_step.last() and not truncated
+        observation = np.concatenate([np.ravel(time_step.observation[key])
+                                      for key in concatenated])
+        done, terminated, truncated = torch.tensor(
+            [terminated or truncated, terminated, truncated]).split(1)
+        return TensorDict._new_unsafe({
+            "observation": torch.from_numpy(observation).to(torch.float32),
+            "reward": torch.tensor([time_step.reward], dtype=torch.float32),
+            "done": done, "terminated": terminated, "truncated": truncated},
+            batch_size=torch.Size([]))
+
+
 TASKS = {f"{domain}_{task}": (domain, task) for domain, task in suite.ALL_TASKS}
 
 
@@ -139,7 +165,7 @@ def make(cfg, seed: int, evaluation: bool = False):
                       transforms=[PermuteTransform((-1, -3, -2), in_keys=["pixels"])])  # HWC -> CHW
     else:
         state_keys = list(wrapped.observation_spec.keys())
-        out = Resumable(wrapped, [CatTensors(in_keys=state_keys, out_key="observation",
-                                             del_keys=True), DoubleToFloat()])
+        out = StateEnv(wrapped, [CatTensors(in_keys=state_keys, out_key="observation",
+                                            del_keys=True), DoubleToFloat()])
     out.set_seed(seed)
     return out

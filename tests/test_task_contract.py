@@ -130,6 +130,7 @@ LEAN_STEP_TASKS = {"toy": (), "ur10/reach": ("task.max_episode_steps=12",),
                    "gym/hopper": (),   # falls within a few dozen random steps: terminated
                    "gym/half_cheetah": (),
                    "dmc/cartpole_swingup": ("task.max_episode_steps=12",),
+                   "dmc/walker_walk": ("task.max_episode_steps=12",),   # three observation keys
                    "dmc/cartpole_balance:fixed": ("task.max_episode_steps=6", "task.obs=fixed")}
 
 
