@@ -114,6 +114,18 @@ class LeanStep:
         return tensordict, carry
 
 
+def state_step(observation, reward: float, terminated: bool, truncated: bool) -> TensorDict:
+    """A wrapped simulator's step as its TorchRL wrapper and DoubleToFloat give it: a float32
+    observation vector and reward, and the three done flags (done = terminated or truncated)."""
+    done, terminated, truncated = torch.tensor(
+        [terminated or truncated, terminated, truncated]).split(1)
+    return TensorDict._new_unsafe({
+        "observation": torch.as_tensor(observation).to(torch.float32),
+        "reward": torch.tensor([reward], dtype=torch.float32),
+        "done": done, "terminated": terminated, "truncated": truncated},
+        batch_size=torch.Size([]))
+
+
 class Task(LeanStep, EnvBase):
     """A hand-written task as a TorchRL env. The base owns the episode clock, the horizon, action
     repeat, done / terminated / truncated, seeding, the evaluation cases and resume; a subclass

@@ -7,11 +7,9 @@ from __future__ import annotations
 
 import dm_env
 import numpy as np
-import torch
 from dm_control import suite
 from dm_control.rl import control
 from dm_control.suite.wrappers import pixels
-from tensordict import TensorDict
 from torchrl.envs import CatTensors, DoubleToFloat, PermuteTransform
 from torchrl.envs.libs.dm_control import DMControlWrapper
 
@@ -23,6 +21,7 @@ from tasks.base import (
     default_info,
     mujoco_state,
     set_mujoco_state,
+    state_step,
 )
 
 OBS_MODES = ("state", "fixed")
@@ -103,13 +102,7 @@ class StateEnv(Resumable):
         terminated = time_step.last() and not truncated
         observation = np.concatenate([np.ravel(time_step.observation[key])
                                       for key in concatenated])
-        done, terminated, truncated = torch.tensor(
-            [terminated or truncated, terminated, truncated]).split(1)
-        return TensorDict._new_unsafe({
-            "observation": torch.from_numpy(observation).to(torch.float32),
-            "reward": torch.tensor([time_step.reward], dtype=torch.float32),
-            "done": done, "terminated": terminated, "truncated": truncated},
-            batch_size=torch.Size([]))
+        return state_step(observation, time_step.reward, terminated, truncated)
 
 
 TASKS = {f"{domain}_{task}": (domain, task) for domain, task in suite.ALL_TASKS}

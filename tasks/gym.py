@@ -7,12 +7,17 @@ The episode limit is gymnasium's own (TimeLimit, 1000 steps), reported as trunca
 from __future__ import annotations
 
 import gymnasium
-import torch
-from tensordict import TensorDict
 from torchrl.envs import DoubleToFloat, GymWrapper
 
 from tasks import TaskConfigError, plain
-from tasks.base import Resumable, TaskInfo, default_info, mujoco_state, set_mujoco_state
+from tasks.base import (
+    Resumable,
+    TaskInfo,
+    default_info,
+    mujoco_state,
+    set_mujoco_state,
+    state_step,
+)
 
 OBS_MODES = ("state",)
 # What gymnasium.make's wrappers keep of an episode: TimeLimit's clock, OrderEnforcing's flag
@@ -50,14 +55,7 @@ class GymEnv(Resumable):
     def _lean_step(self, tensordict):
         action = tensordict.get("action").numpy()
         obs, reward, terminated, truncated, _ = self.base_env._env.step(action)
-        terminated, truncated = bool(terminated), bool(truncated)
-        done, terminated, truncated = torch.tensor(
-            [terminated or truncated, terminated, truncated]).split(1)
-        return TensorDict._new_unsafe({
-            "observation": torch.as_tensor(obs).to(torch.float32),
-            "reward": torch.tensor([reward], dtype=torch.float32),
-            "done": done, "terminated": terminated, "truncated": truncated},
-            batch_size=torch.Size([]))
+        return state_step(obs, reward, bool(terminated), bool(truncated))
 
 
 def mujoco_env_ids() -> list[str]:
