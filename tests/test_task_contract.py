@@ -136,9 +136,12 @@ LEAN_STEP_TASKS = {"toy": (), "ur10/reach": ("task.max_episode_steps=12",),
 
 @pytest.mark.parametrize("name", sorted(LEAN_STEP_TASKS))
 def test_the_lean_step_gives_torchrls_transition_and_carry_bit_for_bit(name):
-    """Task.step_and_maybe_reset (the training loop's path) against EnvBase's own, on two copies
-    of one seeded env fed the same actions: every key and value of every transition and carry,
-    resets included, with a key the policy wrote riding along as a learner's would."""
+    """LeanStep.step_and_maybe_reset (the training loop's path) against EnvBase's own, on two
+    copies of one seeded env fed the same actions: every key and value of every transition and
+    carry, resets included, compared once the walk is over (a step must not alter what an
+    earlier one returned). The policy's keys ride along as a learner's do, one of them a
+    sub-tensordict it updates in place each step (the hierarchy's levels)."""
+    from tensordict import TensorDict
     from torchrl.envs import EnvBase
     cfg = (toy_cfg(True, "random").task if name == "toy"
            else compose_cfg(f"task={name.split(':')[0]}", *LEAN_STEP_TASKS[name]).task)
@@ -146,16 +149,21 @@ def test_the_lean_step_gives_torchrls_transition_and_carry_bit_for_bit(name):
     assert type(ours).step_and_maybe_reset is LeanStep.step_and_maybe_reset
     torch.manual_seed(0)
     actions = [ours.action_spec.rand() for _ in range(60)]
-    carry_ours, carry_torchrl, resets = ours.reset(), torchrls.reset(), 0
+    walks = {"ours": [ours.reset()], "torchrl": [torchrls.reset()]}
+    steps = {"ours": ours.step_and_maybe_reset,
+             "torchrl": lambda td: EnvBase.step_and_maybe_reset(torchrls, td)}
     for step, action in enumerate(actions):
-        for carry in (carry_ours, carry_torchrl):
+        for side, walk in walks.items():
+            carry = walk[-1]
             carry["action"], carry["policy_extra"] = action.clone(), torch.tensor([float(step)])
-        transition_ours, carry_ours = ours.step_and_maybe_reset(carry_ours)
-        transition_torchrl, carry_torchrl = EnvBase.step_and_maybe_reset(torchrls, carry_torchrl)
-        for got, want in ((transition_ours, transition_torchrl), (carry_ours, carry_torchrl)):
-            assert set(got.keys(True, True)) == set(want.keys(True, True))
-            for key in want.keys(True, True):
-                assert got[key].dtype == want[key].dtype and got[key].shape == want[key].shape
-                assert torch.equal(got[key], want[key]), (step, key)
-        resets += int(transition_torchrl["next", "done"].any())
+            carry.update({"level": TensorDict({"value": torch.tensor([float(step)])}, [])})
+            walk[-1:] = steps[side](carry)   # [..., transition, carry]
+    resets = 0
+    for got, want in zip(walks["ours"], walks["torchrl"]):
+        assert set(got.keys(True, True)) == set(want.keys(True, True))
+        for key in want.keys(True, True):
+            assert got[key].dtype == want[key].dtype and got[key].shape == want[key].shape
+            assert torch.equal(got[key], want[key]), key
+        resets += int("next" in want and want["next", "done"].any())
+    assert [float(t["level", "value"]) for t in walks["ours"][:-1]] == list(range(60))
     assert resets >= 2 or name == "gym/half_cheetah"   # its episodes last 1000 steps
