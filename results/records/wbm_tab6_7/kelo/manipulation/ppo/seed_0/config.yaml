@@ -135,7 +135,7 @@ name: wbm_tab6_7
 seed: 0
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: stages
@@ -164,6 +164,9 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 25
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5

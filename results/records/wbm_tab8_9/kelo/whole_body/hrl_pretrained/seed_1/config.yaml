@@ -110,6 +110,9 @@ task:
     yaw: 0.5
   eval_cases:
     d2.5: 2.5
+  arrival_metrics:
+  - ee_trajectory_length
+  arrived_if: reached
 algo:
   high:
     name: ppo
@@ -130,6 +133,12 @@ algo:
     max_grad_norm: 0.5
     obs_norm: true
     reward_clip: 1.0
+    init: default
+    log_std: state_dependent
+    clip_value: null
+    anneal_lr_steps: null
+    reward_norm: false
+    adam_eps: 1.0e-08
   low:
     name: ppo
     hidden:
@@ -149,6 +158,12 @@ algo:
     max_grad_norm: 0.5
     obs_norm: true
     reward_clip: 1.0
+    init: default
+    log_std: state_dependent
+    clip_value: null
+    anneal_lr_steps: null
+    reward_norm: false
+    adam_eps: 1.0e-08
   name: hrl_pretrained
   n_low: 1
   reward_weights:
@@ -173,12 +188,57 @@ seed: 1
 threads: 1
 num_envs: 1
 progress: false
+plan:
+  source: cached
+  prompt: stages
+  corrupt: null
+  llm:
+    url: https://api.openai.com/v1
+    model: gpt-4
+    api_key_env: OPENAI_API_KEY
+    timeout_s: 60
+    cache_dir: results/plans
+seq:
+  mode: teleport
+  planner: bitstar
+  max_checks: 20000
+  camera_size: 128
+  margin: 0.01
+  approach_height: 0.08
+  place_height: 0.08
+  standoff: 0.08
+  back_off:
+  - 1.0
+  - 1.5
+  - 2.0
+  waypoint_step: 0.1
+  steps_per_waypoint: 10
+  waypoint_tolerance: 0.01
+psl:
+  stage_horizon: 25
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
+  lift: 0.02
+  cage_margin: 0.01
+  cage_points: 5
+  place_radius: 0.05
+  place_height: 0.04
+  push_distance: 0.05
+  slide_distance: 0.1
+  turn_angle: 0.3
+  metrics:
+  - stages_reached
+  - stages_completed
+  - seq_failed
+  - seq_steps
+  - learner_steps
+  - seq_contacts
 sweeps:
 - algo: hrl_pretrained
   algo.nav_run: results/runs/wbm_tab4_5/kelo/navigation/ppo/seed_1
   algo.man_run: results/runs/wbm_tab6_7/kelo/manipulation/ppo/seed_1
 - algo: hrl_joint,ppo
-  seed: 0
 table_files:
   wbm_tab8:
   - VIII
