@@ -92,17 +92,16 @@ class StateEnv(Resumable):
     """What `make` builds from state: TorchRL's wrapper under CatTensors and DoubleToFloat, with
     the training step written out. Their spec lookups and key walks cost more than cartpole's own
     step; here the same values (the observation's keys in CatTensors' sorted order, float32, the
-    float32 reward, LAST with discount 1 as truncation) come from the dm_env step directly, bit
+    float32 reward, the wrapper's own reading of LAST) come from the dm_env step directly, bit
     for bit (tests/test_task_contract.py). Evaluation, resets and resume take TorchRL's path."""
 
     def _lean_step(self, tensordict):
         time_step = self.base_env._env.step(tensordict.get("action").numpy())
-        concatenated = self.transform[0].in_keys   # CatTensors' order
-        truncated = time_step.last() and bool(np.isclose(time_step.discount, 1))
-        terminated = time_step.last() and not truncated
-        observation = np.concatenate([np.ravel(time_step.observation[key])
-                                      for key in concatenated])
-        return state_step(observation, time_step.reward, terminated, truncated)
+        observations, reward, terminated, truncated, _, _ = \
+            self.base_env._output_transform(time_step)
+        observation = np.concatenate([np.ravel(observations[key])
+                                      for key in self.transform[0].in_keys])  # CatTensors' order
+        return state_step(observation, reward, terminated, truncated)
 
 
 TASKS = {f"{domain}_{task}": (domain, task) for domain, task in suite.ALL_TASKS}
