@@ -1,6 +1,8 @@
 # make demo: create .venv, install the pinned stack, train the default job (UR10 reach on the
 #            thesis's protocol, DQN, budget=cpu), print its leaderboard row and write its plot.
-# make test: create .venv, install the pinned stack, lint (ruff), run the test suite (smoke budgets).
+# make test: create .venv, install the pinned stack, lint (ruff), run the fast tier of the test suite
+#            (every task x algo smoke pair, every resume test, the quick checks; smoke budgets).
+# make test-extended: the rest of the suite (tests marked `extended`); CI runs both.
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -15,7 +17,7 @@ DEMO_TASK ?= ur10/reach_fixed
 # pytest-xdist workers (auto: one per core)
 TEST_JOBS ?= auto
 
-.PHONY: demo test install reproduce leaderboard plots clean
+.PHONY: demo test test-extended install reproduce leaderboard plots clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -32,7 +34,10 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(VENV)/bin/ruff check .
-	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1
+	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1 -m "not extended"
+
+test-extended: $(STAMP)
+	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1 -m extended
 
 # Regenerate every committed result from the committed records (no training).
 leaderboard: $(STAMP)

@@ -174,7 +174,9 @@ def check_settings(node, rules: dict, prefix: str) -> None:
 _spec_cache: dict[str, tuple] = {}
 
 
-def _task_specs(task_cfg):
+def task_specs(task_cfg) -> tuple:
+    """The task's observation and action specs, from an env built once per process for each task
+    config (every run's check, and every job of a sweep, asks)."""
     import tasks
     key = OmegaConf.to_yaml(task_cfg)
     if key not in _spec_cache:
@@ -214,7 +216,7 @@ def validate(cfg: DictConfig) -> None:
         if hasattr(algo_module, "check"):
             algo_module.check(cfg.algo)
         pretrained.check(cfg.algo)
-        observation_spec, action_spec = _task_specs(cfg.task)
+        observation_spec, action_spec = task_specs(cfg.task)
         reason = algos.module(cfg.algo.name).incompatibility(observation_spec, action_spec)
         if not reason:
             pretrained.check(cfg.algo, observation_spec, action_spec)
@@ -263,16 +265,20 @@ def validate_command_line(argv: list[str]) -> None:
         axes[key] = values
     with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
         # The experiment's own sweep (e.g. its tasks) first, unless the command line overrides
-        # it: a key like task.method=psl only exists once the swept task is chosen.
-        groups = [f"{k}={v[0]}" for k, v in axes.items() if k in GROUPS]
-        sweep = _compose_explained(groups).hydra.sweeper.get("params") or {}
-        for key, value in sweep.items():
-            if key not in axes:
-                axes[key] = _sweep_values(parser.parse_override(f"{key}={value}"))
-        _compose_explained([f"{k}={v[0]}" for k, v in axes.items()])
-        for combo in itertools.product(*axes.values()):
-            cfg = compose("config", overrides=[f"{k}={v}" for k, v in zip(axes, combo)])
-            validate(cfg)
+        # it: a key like task.method=psl only exists once the swept task is chosen. Only an
+        # experiment sets a sweep (conf/experiment/); without one, nothing is composed for it
+        # (a compose is ~0.25 s, and every run pays this check).
+        if "experiment" in axes:
+            groups = [f"{k}={v[0]}" for k, v in axes.items() if k in GROUPS]
+            sweep = _compose_explained(groups).hydra.sweeper.get("params") or {}
+            for key, value in sweep.items():
+                if key not in axes:
+                    axes[key] = _sweep_values(parser.parse_override(f"{key}={value}"))
+        first = _compose_explained([f"{k}={v[0]}" for k, v in axes.items()])
+        for number, combo in enumerate(itertools.product(*axes.values())):
+            # the first run is the one composed above (its hydra node is not checked)
+            validate(first if number == 0 else
+                     compose("config", overrides=[f"{k}={v}" for k, v in zip(axes, combo)]))
 
 
 def _compose_explained(overrides: list[str]) -> DictConfig:

@@ -35,7 +35,7 @@ from gymnasium_robotics.envs.franka_kitchen.kitchen_env import (
 )
 
 from tasks import manipulation
-from tasks.manipulation import Scene, check_task, free_body_poses, make_env, pose
+from tasks.manipulation import Scene, built_once, check_task, free_body_poses, make_env, pose
 
 OBS_MODES, info = manipulation.OBS_MODES, manipulation.info   # this family's: the suites' shared
 from tasks.psl import plans
@@ -69,6 +69,7 @@ CAMERAS = ("wrist", "overview", "overview_right", "left_cap", "right_cap")
 ARM = slice(0, 7)
 
 
+@built_once
 def _build_model() -> tuple[mujoco.MjModel, np.ndarray]:
     """Upstream's kitchen MJCF with the two cameras added; and upstream's initial qpos."""
     upstream = gymnasium.make("FrankaKitchen-v1", disable_env_checker=True).unwrapped

@@ -19,6 +19,9 @@ and targets, for stage checks; part of the policy's vector input only with `task
 """
 from __future__ import annotations
 
+import copy
+import functools
+
 import mujoco
 import numpy as np
 import torch
@@ -40,6 +43,26 @@ from tasks.base import (
 
 OBS_MODES = ("state", "wrist", "fixed", "wrist+fixed", "local_state")   # local_state: PSL only
 METHODS = ("e2e", "psl")
+
+
+def built_once(build):
+    """`build(...)`'s MuJoCo model, built once per process for each arguments and copied for each
+    caller (the rest of what it returns too). A run builds its scene three times (the config
+    check, the training env, the evaluation env) and a sweep under one launcher many more, and
+    the suites' compile is 0.6-2 s a build (robosuite, the Obstructed suite, Kitchen's MJCF,
+    Meta-World's goal set) against ~1 ms for a copy. Each caller gets its own copy: tasks edit
+    their models (render profiles, target markers) and robosuite its own."""
+    cached = functools.lru_cache(maxsize=32)(build)
+
+    @functools.wraps(build)
+    def copied(*args, **kwargs):
+        return copy.deepcopy(cached(*args, **kwargs))
+    return copied
+
+
+@built_once
+def compile_xml(xml: str) -> mujoco.MjModel:
+    return mujoco.MjModel.from_xml_string(xml)
 
 
 class Scene:

@@ -12,7 +12,7 @@ import copy
 import numbers
 
 import gymnasium
-import metaworld  # noqa: F401  (registers Meta-World/MT1)
+import metaworld  # registers Meta-World/MT1
 import mujoco
 import numpy as np
 from metaworld.env_dict import ALL_V3_ENVIRONMENTS
@@ -22,6 +22,11 @@ from tasks.manipulation import Scene, check_task, free_body_poses, make_env, pos
 
 OBS_MODES, info = manipulation.OBS_MODES, manipulation.info   # this family's: the suites' shared
 from tasks.psl import plans
+
+# MT1's goal set is 50 resets of a freshly compiled env (~2 s) each time an env is made; the
+# registered entry point looks the class up by name, so it gets the set built once per process
+# (copied: the same goals, seeded by `goal_set_seed`, with the global numpy state left as is).
+metaworld.MT1 = manipulation.built_once(metaworld.MT1)
 
 TASKS = sorted(name.removesuffix("-v3").replace("-", "_") for name in ALL_V3_ENVIRONMENTS)
 CAMERAS = ("gripperPOV", "corner", "corner2", "corner3", "corner4", "topview", "behindGripper")

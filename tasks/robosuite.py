@@ -24,18 +24,29 @@ logging.disable(logging.NOTSET)
 logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
 from robosuite.controllers import load_composite_controller_config
 from robosuite.environments.manipulation.pick_place import PickPlace
+from robosuite.models.base import MujocoXML
+from robosuite.utils.binding_utils import MjSim
 
 from tasks.manipulation import (  # noqa: F401  (OBS_MODES, info: this family's, shared)
     OBS_MODES,
     Scene,
     check_task,
     clip_unit,
+    compile_xml,
     free_body_poses,
     info,
     make_env,
     pose,
 )
 from tasks.psl import plans
+
+# robosuite compiles the same MJCF for every env of a task (the robot's model alone, then the
+# scene: 0.8-1.3 s each), and offers no hook for a compiled model: its two compile calls take
+# tasks.manipulation's compile-once copies instead (the XML is the same string, so the model is).
+MjSim.from_xml_string = classmethod(lambda cls, xml: cls(compile_xml(xml)))
+_get_model = MujocoXML.get_model
+MujocoXML.get_model = lambda self, mode="mujoco": (compile_xml(self.get_xml()) if mode == "mujoco"
+                                                   else _get_model(self, mode))
 
 
 class PickPlaceSubset(PickPlace):

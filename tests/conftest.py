@@ -1,6 +1,7 @@
 import gc
 import json
 import os
+import pickle
 import runpy
 import signal
 import subprocess
@@ -24,6 +25,7 @@ os.environ.setdefault("LP_NUM_THREADS", "0")
 # its queue's lock renders into a deadlock (seen: the PSL chaining test hung under `-n 1`).
 os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
 
+import algos
 import bench.train  # noqa: F401 - preloaded: every forked CLI run starts with it imported
 import tasks
 from bench.config import CONF_DIR
@@ -33,6 +35,11 @@ from bench.config import CONF_DIR
 torch.set_num_threads(1)
 for family in tasks.FAMILIES:  # the simulators too: what each CLI run would import is paid once
     tasks.family_module(family)
+for algo in algos.ALGOS:      # and the learners (TorchRL's losses, replay buffers)
+    algos.module(algo)
+# What is loaded now lives as long as the process: out of the collector's sight, the collection
+# after each test (free_simulators) walks what the test made, not every module (0.3 s -> ms).
+gc.freeze()
 
 
 def run_cli(module: str, *args, timeout=600, cwd=ROOT, fresh=False) -> subprocess.CompletedProcess:
@@ -43,13 +50,24 @@ def run_cli(module: str, *args, timeout=600, cwd=ROOT, fresh=False) -> subproces
     (libgomp is not fork-safe: a pool the worker already started can hang the fork's)."""
     if fresh or Path(cwd) != ROOT:
         return _run_interpreter(module, args, timeout, cwd)
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        pid = os.fork()
-        if pid == 0:   # the child: never returns into pytest
+    return ForkedCli(module, *args).wait(timeout)
+
+
+class ForkedCli:
+    """`python -m module *args` started in a fork (see run_cli), for a test that acts on it while
+    it runs (kills it): `poll()`, `send_signal()`, `wait()`."""
+
+    def __init__(self, module: str, *args):
+        self.args = [module, *args]
+        # closed by wait(): the output outlives this call
+        self._out, self._err = tempfile.TemporaryFile(), tempfile.TemporaryFile()  # noqa: SIM115
+        self.returncode = None
+        self.pid = os.fork()
+        if self.pid == 0:   # the child: never returns into pytest
             code = 1
             try:
-                os.dup2(out.fileno(), 1)
-                os.dup2(err.fileno(), 2)
+                os.dup2(self._out.fileno(), 1)
+                os.dup2(self._err.fileno(), 2)
                 sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115
                 sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
                 signal.signal(signal.SIGINT, signal.default_int_handler)
@@ -67,21 +85,62 @@ def run_cli(module: str, *args, timeout=600, cwd=ROOT, fresh=False) -> subproces
                 sys.stdout.flush()
                 sys.stderr.flush()
                 os._exit(code)
-        deadline = time.monotonic() + timeout
-        while True:
-            done, status = os.waitpid(pid, os.WNOHANG)
+
+    def poll(self) -> int | None:
+        if self.returncode is None:
+            done, status = os.waitpid(self.pid, os.WNOHANG)
             if done:
-                break
+                self.returncode = os.waitstatus_to_exitcode(status)
+        return self.returncode
+
+    def send_signal(self, number: int) -> None:
+        if self.poll() is None:
+            os.kill(self.pid, number)
+
+    def wait(self, timeout: float = 600) -> subprocess.CompletedProcess:
+        deadline = time.monotonic() + timeout
+        while self.poll() is None:
+            if time.monotonic() > deadline:
+                os.kill(self.pid, signal.SIGKILL)
+                os.waitpid(self.pid, 0)
+                raise subprocess.TimeoutExpired(self.args, timeout)
+            time.sleep(0.01)
+        outputs = []
+        for stream in (self._out, self._err):
+            stream.seek(0)
+            outputs.append(stream.read().decode(errors="replace"))
+            stream.close()
+        return subprocess.CompletedProcess(self.args, self.returncode, *outputs)
+
+
+def in_fork(function, *args, timeout=600):
+    """`function(*args)` run in a fork of this process, which frees whatever it leaves (envs,
+    renderers); its return value comes back pickled, its exception as a failure of the test."""
+    with tempfile.NamedTemporaryFile(suffix=".pkl") as result:
+        pid = os.fork()
+        if pid == 0:
+            code = 1
+            try:
+                value = function(*args)
+                Path(result.name).write_bytes(pickle.dumps(value))
+                code = 0
+            except BaseException:  # noqa: BLE001 - printed here, reported by the parent
+                traceback.print_exc()
+            finally:
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(code)
+        deadline = time.monotonic() + timeout
+        while not os.waitpid(pid, os.WNOHANG)[0]:
             if time.monotonic() > deadline:
                 os.kill(pid, signal.SIGKILL)
                 os.waitpid(pid, 0)
-                raise subprocess.TimeoutExpired([module, *args], timeout)
+                pytest.fail(f"{function.__name__} ran past {timeout} s in its fork")
             time.sleep(0.01)
-        out.seek(0)
-        err.seek(0)
-        return subprocess.CompletedProcess([module, *args], os.waitstatus_to_exitcode(status),
-                                           out.read().decode(errors="replace"),
-                                           err.read().decode(errors="replace"))
+        data = Path(result.name).read_bytes()
+    if not data:
+        pytest.fail(f"{function.__name__} raised in its fork (its traceback is in the output)")
+    return pickle.loads(data)
 
 
 # ------------------------------------------------------------------ tests in forks of their own
@@ -90,6 +149,9 @@ def pytest_configure(config):
                                        "that what it leaks dies with the fork")
     config.addinivalue_line("markers", "slow: among the longest tests (~20 s and more); they "
                                        "start first")
+    config.addinivalue_line("markers", "extended: beyond `make test` (every smoke pair, every "
+                                       "resume test and the fast checks): `make test-extended` "
+                                       "runs these, and CI runs both")
 
 
 def pytest_collection_modifyitems(config, items):

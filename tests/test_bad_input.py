@@ -251,6 +251,7 @@ def good_records(tmp_path_factory):
     return folder
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("case", BAD_INPUTS, ids=lambda c: " ".join((*c.args, c.expect))[:90])
 def test_every_bad_input_of_the_reliability_list_is_handled_cleanly(tmp_path, good_records,
                                                                      case, monkeypatch):

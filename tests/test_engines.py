@@ -34,6 +34,7 @@ def _sweep_in_a_fresh_interpreter(launcher: str, sweep: Path, *extra: str):
         capture_output=True, text=True, timeout=600, check=False)
 
 
+@pytest.mark.extended
 @pytest.mark.slow
 @pytest.mark.parametrize("launcher,module,extra,options", [
     ("ray", "hydra_plugins.hydra_ray_launcher", "ray",
@@ -71,6 +72,7 @@ SMOKE = ["task=ur10/reach_continuous", "algo=sac", "budget=smoke", "algo.learnin
          "algo.batch_size=32", "progress=false"]
 
 
+@pytest.mark.extended
 def test_tensorboard_gets_every_eval_scalar_and_the_record_is_unchanged(tmp_path):
     need("tensorboard", "tensorboard")
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
@@ -90,6 +92,7 @@ def test_tensorboard_gets_every_eval_scalar_and_the_record_is_unchanged(tmp_path
         pd.testing.assert_frame_equal(plain, mirrored)
 
 
+@pytest.mark.extended
 def test_wandb_offline_writes_its_run_folder_and_the_record_is_unchanged(tmp_path):
     need("wandb", "wandb")
     mirrors = (("plain", ["logger=csv"]), ("wb", ["logger=wandb", "logger.mode=offline"]))

@@ -35,6 +35,7 @@ def test_every_family_has_its_tasks():
     assert {"obstructed/lift", "obstructed/push", "obstructed/assembly"} <= set(TASKS)
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", TASKS)
 def test_builds_in_state_and_pixel_modes_and_steps(task):
     state = make(task)
@@ -62,6 +63,7 @@ def test_object_poses_join_the_policy_input_only_when_asked():
     assert torch.allclose(td["observation"][-extra:], td["object_poses"].reshape(-1))
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", TASKS)
 def test_a_random_policy_does_not_succeed(task):
     env = make(task)
@@ -115,6 +117,7 @@ SCRIPTS = {   # grasp with +1, open with -1
 }
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", sorted(SCRIPTS))
 def test_a_waypoint_script_succeeds(task):
     env = make(task)
@@ -124,6 +127,7 @@ def test_a_waypoint_script_succeeds(task):
         assert td["obstacle_contacts"].item() == 0   # success there requires never touching the bin
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", ["assembly", "disassemble", "hammer", "bin_picking",
                                   "button_press_topdown"])
 def test_metaworld_expert_policy_succeeds(task):
@@ -154,6 +158,7 @@ ROBOSUITE_STAGED = ["pick_place_can", "pick_place_milk", "pick_place_cereal", "p
                     "nut_assembly_round", "nut_assembly_square"]
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", ROBOSUITE_STAGED + ["door"])
 def test_robosuite_success_configuration_flips_the_flags(task):
     """Set the state a solved task is in (each object in its bin / on its peg, the door open):
@@ -180,6 +185,7 @@ def test_robosuite_success_configuration_flips_the_flags(task):
     assert all(flag for stage, flag in flags.items() if stage.startswith("place"))
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", ["microwave", "slide_cabinet", "light_switch", "top_left_burner",
                                   "kettle", "ms3", "ms4", "ms5", "ms7", "ms10"])
 def test_kitchen_stages_complete_in_order_from_their_joint_goals(task):
@@ -211,6 +217,7 @@ def test_kitchen_end_effector_control_moves_the_hand_where_asked():
 
 
 # ------------------------------------------------------------------------------ cameras, seeds
+@pytest.mark.extended
 @pytest.mark.parametrize("task,camera", [("robosuite/lift", "agentview"),
                                          ("metaworld/assembly", "corner"),
                                          ("kitchen/kettle", "overview_right")])
@@ -239,6 +246,7 @@ def test_depth_intrinsics_and_pose_project_an_object_to_its_pixel(task, camera):
     assert in_camera[2] - 0.2 < depth <= in_camera[2] + 0.01
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task,camera,markers", [("robosuite/lift", "agentview", False),
                                                  ("metaworld/assembly", "corner", True)])
 def test_depth_and_segmentation_see_matter_while_rgb_keeps_the_markers(task, camera, markers):
@@ -265,6 +273,7 @@ def test_fast_profile_wrist_image_matches_with_the_arm_drawn():
     assert np.array_equal(fast, cameras.rgb("robot0_eye_in_hand"))
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", ["robosuite/pick_place_can", "metaworld/assembly",
                                   "obstructed/push"])
 def test_seeded_resets_repeat_and_seeds_differ(task):

@@ -37,6 +37,7 @@ def test_perf_reaches_ours_only_through_the_seams():
     assert not internals
 
 
+@pytest.mark.extended
 @pytest.mark.slow
 def test_perf_quick_writes_csv_and_markdown(tmp_path):
     # on every core's thread: in a fork of a pytest worker it once hung past 600 s (29 s alone)

@@ -10,6 +10,8 @@ import tasks
 from tasks.psl import plans
 from tests.conftest import compose_cfg
 
+pytestmark = pytest.mark.extended   # every task's plan data against its built scene (~2 min)
+
 ROOT = Path(__file__).resolve().parent.parent
 FAMILIES = ("robosuite", "metaworld", "kitchen", "obstructed")
 OPERATORS = ("grasp", "place", "push", "open", "close", "turn")

@@ -34,6 +34,7 @@ def episode(env, policy, limit=200):
     return torch.stack(steps)
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("obs", ["local_state", "wrist"])
 def test_specs_hold_in_both_local_observations(obs):
     cfg = compose_cfg("task=robosuite/lift", "task.method=psl", f"task.obs={obs}")
@@ -55,6 +56,7 @@ def test_sequencing_puts_the_hand_above_the_object_from_vision():
     assert np.linalg.norm(td["object_relative"].numpy() - (cube - hand)) < 0.03
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task", ["robosuite/lift", "obstructed/push"])
 def test_the_sequencing_views_see_only_labelled_matter_and_plan_straight_when_clear(task):
     # Sites are markers: drawn, robosuite's grip-site cylinder gave pixels with a depth and no
@@ -67,6 +69,7 @@ def test_the_sequencing_views_see_only_labelled_matter_and_plan_straight_when_cl
     assert env.last_sequencing["ok"] and env.last_sequencing["checks"] < 500
 
 
+@pytest.mark.extended
 def test_a_door_handle_is_reached_with_the_hand_turned_about_the_vertical():
     # "gripper down" as at home collides with the door panel beside the handle; the handle's
     # grasp_yaws (conf/psl/plans/robosuite.yaml) turn the hand until one pose clears it
@@ -90,6 +93,7 @@ def test_a_door_handle_is_reached_with_the_hand_turned_about_the_vertical():
     assert not env.last_sequencing["ok"]
 
 
+@pytest.mark.extended
 def test_teleport_and_plan_modes_end_at_the_same_stage_region():
     ends = {}
     for mode in ("teleport", "plan"):
@@ -113,6 +117,7 @@ def test_saycan_solves_lift_through_the_psl_env_and_the_stage_check_fires():
     assert last["stage_1_done"].item() == 1   # robosuite Lift: a one-stage plan
 
 
+@pytest.mark.extended
 def test_without_rotation_the_learner_moves_the_hand_and_never_turns_it():
     turning, _ = make("robosuite/lift")
     env, saycan = make("robosuite/lift", "psl.rotation=false", "plan.prompt=skills",
@@ -134,6 +139,7 @@ def test_without_rotation_the_learner_moves_the_hand_and_never_turns_it():
     assert episode(env, saycan)[-1]["success"].item()
 
 
+@pytest.mark.extended
 def test_control_steps_repeat_a_learner_action_and_the_stage_counts_learner_actions():
     moved = {}
     for steps in (1, 2):
@@ -161,6 +167,7 @@ def test_control_steps_repeat_a_learner_action_and_the_stage_counts_learner_acti
     assert moved[2] > 1.6 * moved[1]   # twice the control steps: further (the mocap lags)
 
 
+@pytest.mark.extended
 def test_saycan_solves_two_stage_assembly_carrying_the_wrench_by_its_handle():
     """Meta-World's wrench hangs from its parent's free joint: a teleport must carry it. It is
     grasped by its handle (grasp_part) and placed as a whole, ring over the peg; both stages'
@@ -305,6 +312,7 @@ def test_the_last_stage_ends_the_episode_or_runs_to_its_horizon(end_at_last_stag
     assert td["learner_steps"].item() == last
 
 
+@pytest.mark.extended
 def test_a_planning_failure_never_crashes_a_run(tmp_path):
     run = tmp_path / "run"
     result = run_cli("bench.train", "task=robosuite/lift", *PSL, "algo=saycan", "seq.back_off=[]",
@@ -377,6 +385,7 @@ def test_a_part_of_a_body_is_its_geoms_near_the_part_site():
     assert all(np.linalg.norm(env.scene.data.geom_xpos[g] - site) < 0.15 for g in part)
 
 
+@pytest.mark.extended
 @pytest.mark.slow
 def test_chaining_pretrained_policies_and_refusing_one_that_sees_other_inputs(tmp_path):
     """Table C.1's runner: PSL policies of finished runs act in the stages of a longer plan, and a

@@ -176,6 +176,7 @@ def test_principal_axis_angle_of_a_rotated_rod(angle):
 
 
 # ------------------------------------------------------------------------------ in the simulator
+@pytest.mark.extended
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_red_cube_position_from_two_calibrated_views(seed):
     import tasks

@@ -19,6 +19,8 @@ from bench.reference import (
 from bench.stats import first_reaching, load_runs, variant_overrides
 from tests.test_honest_numbers import board_row as row
 
+pytestmark = pytest.mark.extended   # every PSL experiment's sweep at smoke budget, tabled
+
 PSL = "task.method=psl,task.obs=local_state"
 
 

@@ -1,4 +1,5 @@
 """The runner end to end at smoke budgets: every task x algo, the record, determinism, resume."""
+import functools
 import json
 import os
 import signal
@@ -10,31 +11,43 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from bench import plots
-from bench.config import ConfigError, options, validate
+import algos
+from bench import plots, pretrained, runner
+from bench.config import options, task_specs, validate
 from bench.record import EVAL_COLUMNS
 from bench.reliability import KILL_RUNS
-from tests.conftest import ROOT, compose_cfg, run_cli
+from tests.conftest import ROOT, ForkedCli, compose_cfg, in_fork, run_cli
+
+
+@functools.cache
+def _specs(task: str) -> tuple:
+    name, *extra = task.split()
+    return task_specs(compose_cfg(f"task={name}", *extra).task)
+
+
+@functools.cache
+def _needs_runs(algo: str) -> bool:
+    """An algorithm over finished runs that its config must name (the KELO hierarchy over
+    pretrained levels, PSL's chaining): tested with such runs in test_kelo and test_psl_env."""
+    return any(not run for run, _ in pretrained.roles(compose_cfg(f"algo={algo}").algo).values())
 
 
 def _can_act(task: str, algo: str) -> bool:
     """Pairs the suite refuses (Q-tables or DQN on continuous actions) are tested in
-    test_bad_input."""
-    name, *extra = task.split()
-    try:
-        validate(compose_cfg(f"task={name}", *extra, f"algo={algo}"))
-        return True
-    except ConfigError:
-        return False
+    test_bad_input. Decided from the task's specs, one build per task: a config check of every
+    pair composes each (~2 min in each test process); each pair's test runs the full check."""
+    return not _needs_runs(algo) and not algos.module(algo).incompatibility(*_specs(task))
 
 
 MANIPULATION = ("robosuite", "metaworld", "kitchen", "obstructed")
 TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
 # Smoke runs check the pipeline, not learning: episodes cut short where a family's are long (a
 # KELO navigation evaluation is 4 episodes of up to 1200 steps, 48x a 300-step smoke run) and
-# the manipulation suites' (renderer-bound, ~20 ms a step) at 20 steps, over 40 training steps.
+# the manipulation suites' (renderer-bound, 25-55 ms an image) at 5 steps, over 10 training steps.
 SHORT_EPISODES = {"kelo": "task.max_episode_steps=100 task.eval_max_episode_steps=100",
-                  **{family: "task.horizon=20 budget.total_steps=40 budget.eval_every=20"
+                  # DMC's and gym's episodes run 500 and 1000 steps, and each evaluation plays one
+                  **{family: "task.max_episode_steps=100" for family in ("dmc", "gym")},
+                  **{family: "task.horizon=5 budget.total_steps=10 budget.eval_every=10"
                      for family in MANIPULATION}}
 
 
@@ -43,11 +56,12 @@ def _short(task: str) -> str:
 
 
 SMOKE_TASKS = ([_short(t) for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
-               + ["dmc/cartpole_swingup task.obs=fixed"])
+               + [_short("dmc/cartpole_swingup") + " task.obs=fixed"])
 # CleanRL's presets are options of sac.py and ppo.py: one task each, not every task again.
 PRESETS = {"sac_cleanrl": "ur10/reach_continuous", "ppo_cleanrl": "dmc/cartpole_swingup"}
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
-         if algo not in PRESETS and _can_act(task, algo)] + [(t, a) for a, t in PRESETS.items()]
+         if algo not in PRESETS and _can_act(task, algo)]
+PAIRS += [(_short(task), algo) for algo, task in PRESETS.items()]
 # The manipulation suites' E2E baselines on every task (PSL appendix §E): SAC from state, DrQ-v2
 # from the wrist and fixed cameras; every other algorithm on one task of each suite.
 PAIRS += [(_short(task), "sac") for task in TASK_CONFIGS if task.startswith(MANIPULATION)]
@@ -73,15 +87,28 @@ def train(run_dir: Path, *overrides, timeout=600):
     pytest.param(task, algo, marks=pytest.mark.slow)
     if "task.method=psl" in task or algo == "drqv2" else (task, algo) for task, algo in PAIRS])
 def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
+    """The run's config check and the runner, as `bench.train` calls them (the command line
+    around them is the same for every pair: the tests below run it). The check runs here, and
+    builds the task for its specs once per test process; the run in a fork, which reuses that
+    build's compiled scene."""
     task, *extra = task.split()
-    result = train(tmp_path / "run", f"task={task}", f"algo={algo}", "budget=smoke", *extra)
-    assert result.returncode == 0, result.stderr[-2000:]
-    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
-    assert summary["status"] == "completed"
-    assert summary["env_steps"] == compose_cfg(f"task={task}", "budget=smoke",
-                                               *extra).budget.total_steps
+    cfg = compose_cfg(f"task={task}", f"algo={algo}", "budget=smoke", "progress=false", *extra)
+    validate(cfg)
+    summary = in_fork(runner.train, cfg, tmp_path / "run")
+    assert summary["status"] == "completed", summary.get("traceback")
+    assert json.loads((tmp_path / "run" / "summary.json").read_text())["status"] == "completed"
+    assert (summary["task"], summary["algo"]) == (task, algo)
+    assert summary["env_steps"] == cfg.budget.total_steps
     assert summary["final_metric"] in summary["final_metrics"]
-    assert result.stdout.strip().splitlines()[-1].startswith(f"completed: {task} {algo} seed=0")
+    evaluations = pd.read_csv(tmp_path / "run" / "eval.csv")
+    assert evaluations.env_steps.iloc[[0, -1]].tolist() == [0, cfg.budget.total_steps]
+
+
+def test_the_command_line_runs_a_pair_and_prints_its_summary_line(tmp_path):
+    result = train(tmp_path / "run", "task=ur10/reach", "algo=dqn", "budget=smoke")
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert json.loads((tmp_path / "run" / "summary.json").read_text())["status"] == "completed"
+    assert result.stdout.strip().splitlines()[-1].startswith("completed: ur10/reach dqn seed=0")
 
 
 def test_record_schema(tmp_path):
@@ -171,10 +198,7 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     assert train(tmp_path / "whole", *overrides).returncode == 0
 
     killed = tmp_path / "killed"
-    command = [sys.executable, "-m", "bench.train", *overrides, "progress=false",
-               f"hydra.run.dir={killed}"]
-    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    process = ForkedCli("bench.train", *overrides, "progress=false", f"hydra.run.dir={killed}")
     deadline = time.time() + 300
     while time.time() < deadline and process.poll() is None:
         eval_csv = killed / "eval.csv"
@@ -336,6 +360,7 @@ def test_an_experiment_names_its_runs_and_sets_its_budget():
     assert compose_cfg().name == "demo"
 
 
+@pytest.mark.extended
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
 def test_vectorised_collection_steps_every_env(tmp_path, algo):
