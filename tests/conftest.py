@@ -53,32 +53,17 @@ def run_cli(module: str, *args, timeout=600, cwd=ROOT, fresh=False) -> subproces
     return ForkedCli(module, *args).wait(timeout)
 
 
-class ForkedCli:
-    """`python -m module *args` started in a fork (see run_cli), for a test that acts on it while
-    it runs (kills it): `poll()`, `send_signal()`, `wait()`."""
+class Forked:
+    """`child()` (returning an exit code) run in a fork of this process: `poll()`,
+    `send_signal()`, `wait()`. What it raises is printed, and its exit code is then 1."""
 
-    def __init__(self, module: str, *args):
-        self.args = [module, *args]
-        # closed by wait(): the output outlives this call
-        self._out, self._err = tempfile.TemporaryFile(), tempfile.TemporaryFile()  # noqa: SIM115
+    def __init__(self, child):
         self.returncode = None
         self.pid = os.fork()
         if self.pid == 0:   # the child: never returns into pytest
             code = 1
             try:
-                os.dup2(self._out.fileno(), 1)
-                os.dup2(self._err.fileno(), 2)
-                sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115
-                sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
-                signal.signal(signal.SIGINT, signal.default_int_handler)
-                os.environ["HYDRA_FULL_ERROR"] = "0"
-                sys.argv = [module, *args]
-                runpy.run_module(module, run_name="__main__", alter_sys=True)
-                code = 0
-            except SystemExit as exit_:
-                code = exit_.code if isinstance(exit_.code, int) else (exit_.code is not None)
-                if isinstance(exit_.code, str):
-                    print(exit_.code, file=sys.stderr)
+                code = child()
             except BaseException:  # noqa: BLE001 - what an interpreter prints for an uncaught one
                 traceback.print_exc()
             finally:
@@ -97,14 +82,48 @@ class ForkedCli:
         if self.poll() is None:
             os.kill(self.pid, number)
 
-    def wait(self, timeout: float = 600) -> subprocess.CompletedProcess:
+    def wait(self, timeout: float = 600) -> int:
         deadline = time.monotonic() + timeout
         while self.poll() is None:
             if time.monotonic() > deadline:
                 os.kill(self.pid, signal.SIGKILL)
                 os.waitpid(self.pid, 0)
-                raise subprocess.TimeoutExpired(self.args, timeout)
+                raise subprocess.TimeoutExpired(str(self.pid), timeout)
             time.sleep(0.01)
+        return self.returncode
+
+
+class ForkedCli(Forked):
+    """`python -m module *args` started in a fork (see run_cli), for a test that acts on it while
+    it runs (kills it); `wait()` gives its exit code, stdout and stderr."""
+
+    def __init__(self, module: str, *args):
+        self.args = [module, *args]
+        # closed by wait(): the output outlives this call
+        self._out, self._err = tempfile.TemporaryFile(), tempfile.TemporaryFile()  # noqa: SIM115
+        super().__init__(self._run)
+
+    def _run(self) -> int:
+        os.dup2(self._out.fileno(), 1)
+        os.dup2(self._err.fileno(), 2)
+        sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115
+        sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        os.environ["HYDRA_FULL_ERROR"] = "0"
+        sys.argv = list(self.args)
+        try:
+            runpy.run_module(self.args[0], run_name="__main__", alter_sys=True)
+        except SystemExit as exit_:
+            if isinstance(exit_.code, str):
+                print(exit_.code, file=sys.stderr)
+            return exit_.code if isinstance(exit_.code, int) else (exit_.code is not None)
+        return 0
+
+    def wait(self, timeout: float = 600) -> subprocess.CompletedProcess:
+        try:
+            super().wait(timeout)
+        except subprocess.TimeoutExpired:
+            raise subprocess.TimeoutExpired(self.args, timeout) from None
         outputs = []
         for stream in (self._out, self._err):
             stream.seek(0)
@@ -117,26 +136,13 @@ def in_fork(function, *args, timeout=600):
     """`function(*args)` run in a fork of this process, which frees whatever it leaves (envs,
     renderers); its return value comes back pickled, its exception as a failure of the test."""
     with tempfile.NamedTemporaryFile(suffix=".pkl") as result:
-        pid = os.fork()
-        if pid == 0:
-            code = 1
-            try:
-                value = function(*args)
-                Path(result.name).write_bytes(pickle.dumps(value))
-                code = 0
-            except BaseException:  # noqa: BLE001 - printed here, reported by the parent
-                traceback.print_exc()
-            finally:
-                sys.stdout.flush()
-                sys.stderr.flush()
-                os._exit(code)
-        deadline = time.monotonic() + timeout
-        while not os.waitpid(pid, os.WNOHANG)[0]:
-            if time.monotonic() > deadline:
-                os.kill(pid, signal.SIGKILL)
-                os.waitpid(pid, 0)
-                pytest.fail(f"{function.__name__} ran past {timeout} s in its fork")
-            time.sleep(0.01)
+        def child() -> int:
+            Path(result.name).write_bytes(pickle.dumps(function(*args)))
+            return 0
+        try:
+            Forked(child).wait(timeout)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"{function.__name__} ran past {timeout} s in its fork")
         data = Path(result.name).read_bytes()
     if not data:
         pytest.fail(f"{function.__name__} raised in its fork (its traceback is in the output)")
