@@ -110,7 +110,7 @@ def test_plans_name_known_objects_and_operators(task):
     for name, grounding in e["objects"].items():
         assert set(grounding) <= {"stage", "bodies", "joint", "part", "grasp_part",
                                   "approach_height", "place_height", "push_distance",
-                                  "grasp_yaws"}, name
+                                  "lift", "turn_angle", "slide_distance", "grasp_yaws"}, name
         assert grounding["stage"] and grounding["bodies"], name
         assert all(isinstance(y, (int, float)) for y in grounding.get("grasp_yaws", [])), name
 

@@ -220,6 +220,43 @@ def test_a_push_along_a_slide_ends_at_the_suites_own_distance():
     assert pushed(0.095)
 
 
+def _metaworld_wrench_off_its_peg(scene) -> bool:
+    # Meta-World disassemble's own success test (upstream: obs[6] > _target_pos[2]), read
+    # without a step: the scene's flags come from the last step's info
+    return bool(scene.sawyer._get_obs()[6] > scene.sawyer._target_pos[2])
+
+
+@pytest.mark.parametrize("task, joint, axis, sign", [
+    ("kitchen/microwave", "microwave", 0, -1), ("kitchen/light_switch", "light_switch", 0, -1),
+    ("kitchen/kettle", "kettle", 1, 1),
+    ("obstructed/lift", "can_joint0", 2, 1), ("metaworld/disassemble", 0, 2, 1),
+    ("robosuite/lift", "cube_joint0", 2, 1)])
+def test_a_single_stage_ends_only_once_its_suites_success_holds(task, joint, axis, sign):
+    """Move the stage's part (a hinge, or a free body along one axis) a step at a time: where
+    the check from vision first holds, the suite's own success holds too. With psl.turn_angle,
+    psl.push_distance and psl.lift as the defaults, the check held first (at 0.3 rad, 5 cm,
+    2 cm) and ended the episode as a failure."""
+    env, _ = make(task)
+    env.reset()
+    stage, scene = env.plan[-1], env.scene
+    env.monitor._caged = lambda points: True   # a grasp check's other half: the hand holds it
+    start = env.monitor.begin(stage, env.sequencer.snapshot())
+    free = [j for j in range(scene.model.njnt) if scene.model.jnt_type[j] == 0]
+    joint_id = free[joint] if isinstance(joint, int) else scene.model.joint(joint).id
+    address = scene.model.jnt_qposadr[joint_id] + axis
+    rest = scene.data.qpos[address]
+    suite_success = (_metaworld_wrench_off_its_peg if task.startswith("metaworld")
+                     else lambda scene: scene.stage_flags()[-1])
+    for travel in np.arange(0.01, 1.0, 0.01):
+        scene.data.qpos[address] = rest + sign * travel
+        mujoco.mj_forward(scene.model, scene.data)
+        if env.monitor.holds(stage, start, env.sequencer.snapshot(), None, gripper=1.0):
+            break
+    else:
+        pytest.fail("the stage check never held")
+    assert suite_success(scene), f"the check held at {travel:.2f} before the suite's success"
+
+
 def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
     from tasks.manipulation import _frame, free_root
     env, _ = make("metaworld/assembly")

@@ -67,31 +67,34 @@ class StageMonitor:
             now = seen.position(stage.object)
             if now is None or start["start"] is None:
                 return False
-            risen = now[2] - start["start"][2] > float(psl["lift"])
+            risen = now[2] - start["start"][2] > self._threshold(stage, "lift")
             return bool(risen and gripper > 0 and self._caged(seen.points(stage.object)))
         if operator == "place":
             target, moved = seen.position(stage.object), seen.position(held)
             if target is None or moved is None:
                 return False
-            # A target's own height, if its data has one (from its suite's success condition).
-            height = self.grounding[stage.object].get("place_height", psl["place_height"])
             offset = moved - target
             return bool(np.linalg.norm(offset[:2]) < float(psl["place_radius"])
-                        and abs(offset[2]) < float(height))
+                        and abs(offset[2]) < self._threshold(stage, "place_height"))
         now = seen.position(stage.object)
         if now is None or start["start"] is None:
             return False
         start_position = np.asarray(start["start"])
         if operator == "push":
-            # A target's own distance, if its data has one (from its suite's success condition).
-            distance = float(self.grounding[stage.object].get("push_distance",
-                                                              psl["push_distance"]))
+            distance = self._threshold(stage, "push_distance")
             if "rear" in start:   # pushed along a slide, into something that hides its front
                 rear = self._rear(stage, seen)
                 return bool(rear is not None and start["rear"] is not None
                             and rear - start["rear"] > distance)
             return bool(np.linalg.norm((now - start_position)[:2]) > distance)
         return self._articulated(stage, start_position, now)
+
+    def _threshold(self, stage, key: str) -> float:
+        """`psl.<key>`, or the stage object's own value where its plan data sets one: §D.3.1
+        takes each threshold from the suite's success condition, and a last stage that ends
+        before that condition holds ends its episode as a failure (Kitchen's microwave counts
+        as open at 0.45 rad, not at psl.turn_angle's 0.3)."""
+        return float(self.grounding[stage.object].get(key, self.psl[key]))
 
     def _joint(self, stage) -> int | None:
         """The id of the joint the stage's object moves on, if its data names one: the joint's
@@ -131,19 +134,19 @@ class StageMonitor:
         whose place in the scene is the articulation's prior; never the joint's state."""
         joint = self._joint(stage)
         if joint is None:
-            return bool(np.linalg.norm(now - start) > float(self.psl["push_distance"]))
+            return bool(np.linalg.norm(now - start) > self._threshold(stage, "push_distance"))
         model, data = self.sequencer.scene.model, self.sequencer.scene.data
         anchor, axis = data.xanchor[joint], data.xaxis[joint]
         if model.jnt_type[joint] == mujoco.mjtJoint.mjJNT_SLIDE:
             moved = abs(float(np.dot(now - start, axis)))
-            return moved > float(self.psl["slide_distance"])
+            return moved > self._threshold(stage, "slide_distance")
         before, after = start - anchor, now - anchor
         before, after = before - np.dot(before, axis) * axis, after - np.dot(after, axis) * axis
         if min(np.linalg.norm(before), np.linalg.norm(after)) < 1e-3:
             return False
         cosine = np.dot(before, after) / np.linalg.norm(before) / np.linalg.norm(after)
         angle = np.arccos(np.clip(cosine, -1, 1))
-        return bool(angle > float(self.psl["turn_angle"]))
+        return bool(angle > self._threshold(stage, "turn_angle"))
 
 
 class PSLEnv(SceneTask):

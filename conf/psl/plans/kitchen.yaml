@@ -34,6 +34,17 @@ skills:
 # knob_Joint_4). Handles have no bodies of their own: they are geoms of their door/bar body, so
 # `part: {site, radius}` keeps the door's geoms near the handle's site (in the door's own frame).
 # The hinge cabinet element is both doors (qpos 20-21, goal [0, 1.45]): the right door opens.
+# turn_angle, push_distance: from Kitchen's success condition (§D.3.1 takes every threshold from
+# the suite's: an element within upstream's BONUS_THRESH 0.3 of its goal), 0.05 (rad or m) past
+# it, so that a stage the estimated poses end has the simulator's stage done too. From rest:
+# the microwave open at 0.45 rad (goal -0.75), the light knob at 0.39 (-0.69, its light coupled
+# at 1/14), the top left burner's knob at 0.62 (-0.92, its flame at 1/174) and the other three
+# at 0.58 (-0.88), the right hinge door at 1.15 (1.45), the kettle moved 0.11 m forward (goal
+# 0.40 m ahead of it). psl.turn_angle's 0.3 and psl.push_distance's 0.05 ended the stage, and
+# with it a single-stage episode, before the simulator counted it. The slide door's 0.07 m lies
+# inside psl.slide_distance's 0.1. Imperfect: a knob's points' mean lies ~1 cm off its axis, so
+# the turn estimated from it is noise (top left burner: 0.29-0.41 rad at 0.2-1.5 rad turned):
+# its stage holds rarely, and a single-stage episode runs to its horizon, success counted.
 #
 # ms3 ... ms10: the appendix prints no descriptions or plans for them (only which stages they
 # chain, §F.3): COMPOSED HERE from the single tasks' (in tasks/kitchen.py's stage order: K-MS-4
@@ -50,17 +61,18 @@ tasks:
     saycan_plan: ["grasp microwave handle", "pull microwave handle"]   # ours
     objects: &objects
       "microwave door handle": {stage: microwave, bodies: [microdoorroot], joint: microwave,
-                                part: {site: microhandle_site, radius: 0.15}}
+                                part: {site: microhandle_site, radius: 0.15}, turn_angle: 0.5}
       "rightmost vertical bar": {stage: slide cabinet, bodies: [slidelink], joint: slide_cabinet,
                                  part: {site: slide_site, radius: 0.15}}
-      "knob": {stage: light switch, bodies: [lightswitchroot], joint: light_switch}
-      "top left burner with the red tip": {stage: top left burner, bodies: ["knob 4"], joint: knob_Joint_4}
-      "kettle": {stage: kettle, bodies: [kettleroot]}      # its free joint is on the geom-less body kettle
+      "knob": {stage: light switch, bodies: [lightswitchroot], joint: light_switch, turn_angle: 0.45}
+      "top left burner with the red tip": {stage: top left burner, bodies: ["knob 4"], joint: knob_Joint_4,
+                                           turn_angle: 0.67}
+      "kettle": {stage: kettle, bodies: [kettleroot], push_distance: 0.16}   # its free joint is on the geom-less body kettle
       "hinge cabinet": {stage: hinge cabinet, bodies: [hingerightdoor], joint: right_hinge_cabinet,
-                        part: {site: hinge_site2, radius: 0.15}}
-      "bottom right burner knob": {stage: bottom right burner, bodies: ["knob 1"], joint: knob_Joint_1}
-      "top right burner knob": {stage: top right burner, bodies: ["knob 3"], joint: knob_Joint_3}
-      "bottom left burner knob": {stage: bottom left burner, bodies: ["knob 2"], joint: knob_Joint_2}
+                        part: {site: hinge_site2, radius: 0.15}, turn_angle: 1.2}
+      "bottom right burner knob": {stage: bottom right burner, bodies: ["knob 1"], joint: knob_Joint_1, turn_angle: 0.63}
+      "top right burner knob": {stage: top right burner, bodies: ["knob 3"], joint: knob_Joint_3, turn_angle: 0.63}
+      "bottom left burner knob": {stage: bottom left burner, bodies: ["knob 2"], joint: knob_Joint_2, turn_angle: 0.63}
       # Where the kettle goes (upstream's kettle goal, over Burner 4): SayCan's place target.
       # Imperfect: Burner 4 (the flame disc) lies under the hob's ring meshes, geoms of the whole
       # oven's body ovenroot, so no fixed camera sees it at reset (0 pixels); no better body.

@@ -52,7 +52,9 @@ tasks:
     plan: [["green wrench", "grasp"]]
     saycan_plan: ["grasp wrench", "lift wrench"]          # ours
     objects:
-      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03,
+      # lift: from Meta-World's success condition (the wrench 0.15 m above where it rests on
+      # the peg), 1 cm past it; psl.lift's 2 cm ended the episode with the wrench on the peg.
+      "green wrench": {stage: wrench, bodies: [asmbly_peg], approach_height: 0.03, lift: 0.16,
                        grasp_part: {site: RoundNut-8, radius: 0.02}}
       "peg": {stage: peg, bodies: [peg]}
   hammer:

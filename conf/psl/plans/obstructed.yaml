@@ -24,7 +24,10 @@ tasks:
     plan: [["red can", "grasp"]]
     saycan_plan: ["grasp can"]                            # ours
     objects:
-      "red can": {stage: can, bodies: [can_main]}
+      # lift: from the suite's success condition (the can's bottom 1 cm above the walls: its
+      # centre 0.158 m above where it stands), 1 cm past it; psl.lift's 2 cm ended the episode
+      # with the can still inside the bin.
+      "red can": {stage: can, bodies: [can_main], lift: 0.17}
       "wooden bin": {stage: wooden bin, bodies: [obstacles]}   # its four walls are all of obstacles
   push:
     description: "push the red block onto the green circle"
@@ -35,7 +38,10 @@ tasks:
     saycan_plan: ["push cube"]                            # ours
     objects:
       # Imperfect: our block is green (rgba 0.1 0.6 0.1), not red as the description says.
-      "red block": {stage: block, bodies: [block_main]}
+      # push_distance: from the suite's success condition (the block within 3 cm of the goal, 15
+      # cm ahead of it: 0.12 m pushed), 1 cm past it; psl.push_distance's 5 cm ended the episode
+      # with the block 10 cm short.
+      "red block": {stage: block, bodies: [block_main], push_distance: 0.13}
       # The green circle is the site push_goal, which segmentation does not show (sites are no
       # geoms); no body of its own: obstacles holds it (with the channel walls).
       "green circle": {stage: green circle, bodies: [obstacles]}
