@@ -226,6 +226,7 @@ def _metaworld_wrench_off_its_peg(scene) -> bool:
     return bool(scene.sawyer._get_obs()[6] > scene.sawyer._target_pos[2])
 
 
+@pytest.mark.extended
 @pytest.mark.parametrize("task, joint, axis, sign", [
     ("kitchen/microwave", "microwave", 0, -1), ("kitchen/light_switch", "light_switch", 0, -1),
     ("kitchen/kettle", "kettle", 1, 1),
