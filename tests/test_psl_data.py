@@ -110,9 +110,12 @@ def test_plans_name_known_objects_and_operators(task):
     for name, grounding in e["objects"].items():
         assert set(grounding) <= {"stage", "bodies", "joint", "part", "grasp_part",
                                   "approach_height", "place_height", "push_distance",
-                                  "lift", "turn_angle", "slide_distance", "grasp_yaws"}, name
+                                  "lift", "turn_angle", "slide_distance", "grasp_yaws",
+                                  "push_direction"}, name
         assert grounding["stage"] and grounding["bodies"], name
         assert all(isinstance(y, (int, float)) for y in grounding.get("grasp_yaws", [])), name
+        if "push_direction" in grounding:   # a unit-free xy direction in the world frame
+            assert len(grounding["push_direction"]) == 2 and any(grounding["push_direction"]), name
 
 
 def _skill_pattern(skill: str) -> re.Pattern:

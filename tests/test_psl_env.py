@@ -258,6 +258,23 @@ def test_a_single_stage_ends_only_once_its_suites_success_holds(task, joint, axi
     assert suite_success(scene), f"the check held at {travel:.2f} before the suite's success"
 
 
+@pytest.mark.extended
+def test_a_push_counts_only_forward_where_the_plan_data_says_which_way():
+    """The kettle's goal lies ahead of it (+y): pushed 0.2 m sideways it is no nearer, and the
+    check must not end the stage there (it did, as any 16 cm in xy)."""
+    env, _ = make("kitchen/kettle")
+    env.reset()
+    stage, scene = env.plan[-1], env.scene
+    start = env.monitor.begin(stage, env.sequencer.snapshot())
+    address = scene.model.jnt_qposadr[scene.model.joint("kettle").id]
+    rest = scene.data.qpos[address:address + 2].copy()
+    for offset, expected in (((0.2, 0.0), False), ((-0.2, 0.0), False), ((0.0, 0.25), True)):
+        scene.data.qpos[address:address + 2] = rest + offset
+        mujoco.mj_forward(scene.model, scene.data)
+        held = env.monitor.holds(stage, start, env.sequencer.snapshot(), None, gripper=1.0)
+        assert held is expected and scene.stage_flags()[-1] is expected, offset
+
+
 def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
     from tasks.manipulation import _frame, free_root
     env, _ = make("metaworld/assembly")

@@ -86,7 +86,11 @@ class StageMonitor:
                 rear = self._rear(stage, seen)
                 return bool(rear is not None and start["rear"] is not None
                             and rear - start["rear"] > distance)
-            return bool(np.linalg.norm((now - start_position)[:2]) > distance)
+            moved = (now - start_position)[:2]
+            forward = self.grounding[stage.object].get("push_direction")
+            if forward is not None:   # §D.3.1: "moved by X distance forward from the start pose"
+                return bool(moved @ forward / np.linalg.norm(forward) > distance)
+            return bool(np.linalg.norm(moved) > distance)
         return self._articulated(stage, start_position, now)
 
     def _threshold(self, stage, key: str) -> float:

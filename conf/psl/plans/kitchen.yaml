@@ -40,11 +40,15 @@ skills:
 # the microwave open at 0.45 rad (goal -0.75), the light knob at 0.39 (-0.69, its light coupled
 # at 1/14), the top left burner's knob at 0.62 (-0.92, its flame at 1/174) and the other three
 # at 0.58 (-0.88), the right hinge door at 1.15 (1.45), the kettle moved 0.11 m forward (goal
-# 0.40 m ahead of it). psl.turn_angle's 0.3 and psl.push_distance's 0.05 ended the stage, and
+# 0.40 m ahead of it; push_direction: only the forward part counts, §D.3.1's "moved by X
+# distance forward", +y: a sideways push moves it no nearer). psl.turn_angle's 0.3 and psl.push_distance's 0.05 ended the stage, and
 # with it a single-stage episode, before the simulator counted it. The slide door's 0.07 m lies
 # inside psl.slide_distance's 0.1. Imperfect: a knob's points' mean lies ~1 cm off its axis, so
 # the turn estimated from it is noise (top left burner: 0.29-0.41 rad at 0.2-1.5 rad turned):
 # its stage holds rarely, and a single-stage episode runs to its horizon, success counted.
+# §D.3.1's principal axis of the knob's points does no better here: the knobs look round from
+# the two views (eigenvalue ratio 1.0-1.5 at rest), and the bottom right knob's axis turned the
+# wrong way (0.7 rad at 0.1 turned).
 #
 # ms3 ... ms10: the appendix prints no descriptions or plans for them (only which stages they
 # chain, §F.3): COMPOSED HERE from the single tasks' (in tasks/kitchen.py's stage order: K-MS-4
@@ -67,7 +71,7 @@ tasks:
       "knob": {stage: light switch, bodies: [lightswitchroot], joint: light_switch, turn_angle: 0.45}
       "top left burner with the red tip": {stage: top left burner, bodies: ["knob 4"], joint: knob_Joint_4,
                                            turn_angle: 0.67}
-      "kettle": {stage: kettle, bodies: [kettleroot], push_distance: 0.16}   # its free joint is on the geom-less body kettle
+      "kettle": {stage: kettle, bodies: [kettleroot], push_distance: 0.16, push_direction: [0.0, 1.0]}   # its free joint is on the geom-less body kettle
       "hinge cabinet": {stage: hinge cabinet, bodies: [hingerightdoor], joint: right_hinge_cabinet,
                         part: {site: hinge_site2, radius: 0.15}, turn_angle: 1.2}
       "bottom right burner knob": {stage: bottom right burner, bodies: ["knob 1"], joint: knob_Joint_1, turn_angle: 0.63}
