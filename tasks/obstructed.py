@@ -265,7 +265,14 @@ class ObstructedAssembly(ObstructedEnv):
         legs = [_cylinder(f"leg_{i}", (px, py, self.plate_top + 0.06), 0.015, 0.06)
                 for i, (px, py) in enumerate([(-0.08, -0.08), (-0.08, 0.08), (0.08, 0.08)])]
         wall = [_box("wall", (0.0, -0.08, self.plate_top + 0.09), (0.01, 0.06, 0.09))]
-        return plate + legs + wall
+        # What a camera sees down the hole: its floor, a dark patch on the table (drawn, never
+        # touched), so that "the empty hole" has pixels of its own for PSL's segmenter (the hole
+        # itself is the gap between the four plate boxes), and its centre a site.
+        floor = [(f'<geom name="hole_floor" type="box" pos="{x} {y} 0.0005" '
+                  f'size="{hw} {hw} 0.0005" rgba="0.1 0.07 0.04 1" group="1" contype="0" '
+                  'conaffinity="0"/>'),
+                 f'<site name="hole" pos="{x} {y} 0.0005" size="0.002" rgba="0 0 0 0"/>']
+        return plate + legs + wall + floor
 
     def _object_pose(self) -> np.ndarray:   # the held leg's tip
         site = self.sim.model.site_name2id("leg_tip")

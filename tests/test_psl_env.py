@@ -275,6 +275,33 @@ def test_a_push_counts_only_forward_where_the_plan_data_says_which_way():
         assert held is expected and scene.stage_flags()[-1] is expected, offset
 
 
+@pytest.mark.extended
+def test_the_table_leg_is_placed_in_the_empty_hole_only_once_it_is_in():
+    """OS-Assembly: the hole is seen by its floor. Lower the held leg's tip down the hole's axis
+    a few mm at a time: where the place check first holds, the suite's success holds too (the
+    tip 2 cm below the plate's top); with the tip still over the plate, it does not."""
+    from tasks.psl.planning import solve_ik
+    env, _ = make("obstructed/assembly")
+    env.reset()
+    stage, scene, seq = env.plan[-1], env.scene, env.sequencer
+    model, data = scene.model, scene.data
+    start = env.monitor.begin(stage, seq.snapshot())
+    hole, tip = model.site("hole").id, model.site("leg_tip").id
+    rotation = data.site_xmat[model.site(scene.ee_site).id].reshape(3, 3).copy()
+    hang = data.site_xpos[tip] - seq.ee_position()
+    for depth in np.arange(0.10, 0.0, -0.005):   # the tip's height over the hole's floor
+        seq.kinematics.sync(data)
+        q = solve_ik(seq.kinematics, data.site_xpos[hole] + [0.0, 0.0, depth] - hang, rotation,
+                     q_start=seq.arm_q())
+        assert q is not None, depth
+        scene.teleport(q)
+        if env.monitor.holds(stage, start, seq.snapshot(), "table leg", gripper=1.0):
+            break
+    else:
+        pytest.fail("the place check never held")
+    assert depth < 0.04 - 0.02 and scene.stage_flags()[-1], f"held with the tip {depth:.3f} up"
+
+
 def test_a_teleport_carries_a_body_by_its_ancestors_free_joint():
     from tasks.manipulation import _frame, free_root
     env, _ = make("metaworld/assembly")

@@ -51,7 +51,15 @@ tasks:
     plan: [["empty hole", "place"]]
     saycan_plan: ["insert table leg in empty hole"]       # ours
     objects:
-      # The hole has no body of its own (it is the gap between four plate boxes): obstacles holds
-      # the plate, the three standing legs and the wall.
-      "empty hole": {stage: empty hole, bodies: [obstacles]}
+      # The hole has no body of its own (it is the gap between four plate boxes of obstacles,
+      # with the three standing legs and the wall): its pixels are its floor's, the geom of
+      # obstacles at the site hole (tasks/obstructed.py); 16 points at reset, their mean 1.6 cm
+      # from the hole's centre. place_height: from the suite's success condition (the leg's tip
+      # 2 cm below the plate's top, within 1 cm of the hole's centre). The leg's points' mean
+      # (its visible part) stands 0.096 m over the floor with the tip at that depth, 0.093 m
+      # 5 mm further in, 0.112 m with the tip on the plate (measured by IK moves above the
+      # hole): 0.095 holds only once the tip is in. The plate stops a leg that is not over the
+      # hole, so psl.place_radius's 5 cm suffices across.
+      "empty hole": {stage: empty hole, bodies: [obstacles], part: {site: hole, radius: 0.005},
+                     place_height: 0.095}
       "table leg": {stage: table leg, bodies: [leg]}      # fixed in the gripper
