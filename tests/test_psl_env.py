@@ -283,6 +283,7 @@ def test_the_table_leg_is_placed_in_the_empty_hole_only_once_it_is_in():
     from tasks.psl.planning import solve_ik
     env, _ = make("obstructed/assembly")
     env.reset()
+    assert env.last_sequencing["ok"], env.last_sequencing["reason"]   # over the hole, past the wall
     stage, scene, seq = env.plan[-1], env.scene, env.sequencer
     model, data = scene.model, scene.data
     start = env.monitor.begin(stage, seq.snapshot())

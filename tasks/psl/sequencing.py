@@ -155,17 +155,18 @@ class Sequencer:
         where = seen.position(self.aim(stage))
         if where is None:
             return None
-        seq = self.seq
+        seq, own_height = self.seq, self.grounding[stage.object].get("approach_height")
         if stage.operator == "grasp":   # an object's own height over it, if its data has one
-            height = self.grounding[stage.object].get("approach_height", seq["approach_height"])
+            height = seq["approach_height"] if own_height is None else own_height
             return where + [0.0, 0.0, back_off * float(height)]
-        if stage.operator == "place":
+        if stage.operator == "place":   # likewise a target's
             hanging = np.zeros(3)
             if held is not None:
                 carried = seen.position(held)
                 if carried is not None:
                     hanging = self.ee_position() - carried
-            return where + [0.0, 0.0, back_off * seq["place_height"]] + hanging
+            height = seq["place_height"] if own_height is None else own_height
+            return where + [0.0, 0.0, back_off * float(height)] + hanging
         # push / open / close / turn: stand off from the part, on the robot's side of it.
         base = self.scene.data.xpos[self.robot_body_ids[0]]
         toward_robot = (base - where) * [1.0, 1.0, 0.0]

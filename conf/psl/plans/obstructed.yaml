@@ -59,7 +59,9 @@ tasks:
       # (its visible part) stands 0.096 m over the floor with the tip at that depth, 0.093 m
       # 5 mm further in, 0.112 m with the tip on the plate (measured by IK moves above the
       # hole): 0.095 holds only once the tip is in. The plate stops a leg that is not over the
-      # hole, so psl.place_radius's 5 cm suffices across.
+      # hole, so psl.place_radius's 5 cm suffices across. approach_height: the leg hangs 0.12 m
+      # over the floor, its tip ~2 cm over the plate; at seq.place_height's 0.08 (and its
+      # back-offs) no IK solution cleared the wall and plate.
       "empty hole": {stage: empty hole, bodies: [obstacles], part: {site: hole, radius: 0.005},
-                     place_height: 0.095}
+                     place_height: 0.095, approach_height: 0.14}
       "table leg": {stage: table leg, bodies: [leg]}      # fixed in the gripper

@@ -18,7 +18,9 @@
 #                   joint:  for articulated objects, the joint that opening/turning moves.
 #                   approach_height: m above the object's estimated centre that a grasp stage
 #                           starts from, where seq.approach_height (0.08) is too far for the
-#                           learner's 25 steps (Meta-World's hand moves <= 1 cm per step).
+#                           learner's 25 steps (Meta-World's hand moves <= 1 cm per step); for
+#                           a place target, the height the held object hangs at instead of
+#                           seq.place_height (OS-Assembly's hole, whose wall is near).
 #                   grasp_yaws: degrees about the vertical the hand may also be turned by, in
 #                           order, where no "gripper down" pose clears the scene (the door).
 #   stage_operators  (only where the internal operator differs from §G's; none here.)
