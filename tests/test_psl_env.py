@@ -229,14 +229,15 @@ def _metaworld_wrench_off_its_peg(scene) -> bool:
 @pytest.mark.extended
 @pytest.mark.parametrize("task, joint, axis, sign", [
     ("kitchen/microwave", "microwave", 0, -1), ("kitchen/light_switch", "light_switch", 0, -1),
-    ("kitchen/kettle", "kettle", 1, 1),
+    ("kitchen/kettle", "kettle", 1, 1), ("kitchen/top_left_burner", "knob_Joint_4", 0, -1),
     ("obstructed/lift", "can_joint0", 2, 1), ("metaworld/disassemble", 0, 2, 1),
     ("robosuite/lift", "cube_joint0", 2, 1)])
 def test_a_single_stage_ends_only_once_its_suites_success_holds(task, joint, axis, sign):
     """Move the stage's part (a hinge, or a free body along one axis) a step at a time: where
     the check from vision first holds, the suite's own success holds too. With psl.turn_angle,
     psl.push_distance and psl.lift as the defaults, the check held first (at 0.3 rad, 5 cm,
-    2 cm) and ended the episode as a failure."""
+    2 cm) and ended the episode as a failure. The burner knob turns by its bar's principal
+    axis: the angle of its points' mean never held."""
     env, _ = make(task)
     env.reset()
     stage, scene = env.plan[-1], env.scene

@@ -58,6 +58,9 @@ class StageMonitor:
         start = {"start": None if position is None else position.tolist()}
         if stage.operator == "push" and self._slide_axis(stage) is not None:
             start["rear"] = self._rear(stage, seen)
+        if self._by_principal_axis(stage):
+            direction = self._principal_axis(stage, seen)
+            start["axis"] = None if direction is None else direction.tolist()
         return start
 
     def holds(self, stage, start: dict, seen: Snapshot, held: str | None, gripper: float) -> bool:
@@ -91,6 +94,8 @@ class StageMonitor:
             if forward is not None:   # §D.3.1: "moved by X distance forward from the start pose"
                 return bool(moved @ forward / np.linalg.norm(forward) > distance)
             return bool(np.linalg.norm(moved) > distance)
+        if self._by_principal_axis(stage):
+            return self._turned(stage, start, seen)
         return self._articulated(stage, start_position, now)
 
     def _threshold(self, stage, key: str) -> float:
@@ -122,6 +127,26 @@ class StageMonitor:
         if not len(points):
             return None
         return float(np.percentile(points @ self._slide_axis(stage), 2))
+
+    def _by_principal_axis(self, stage) -> bool:
+        return stage.operator == "turn" and self.grounding[stage.object].get("turn_by") == "axis"
+
+    def _principal_axis(self, stage, seen: Snapshot) -> np.ndarray | None:
+        """§D.3.1's turned condition: the principal axis of the part's points across its joint's
+        axis (a knob's bar, whose centre, on the axis, does not move as it turns)."""
+        points = seen.points(stage.object)
+        if len(points) < 3:
+            return None
+        axis = self.sequencer.scene.data.xaxis[self._joint(stage)]
+        across = points - np.outer(points @ axis, axis)
+        return np.linalg.eigh(np.cov(across.T))[1][:, -1]
+
+    def _turned(self, stage, start: dict, seen: Snapshot) -> bool:
+        now = self._principal_axis(stage, seen)
+        if now is None or start.get("axis") is None:
+            return False
+        angle = np.arccos(min(1.0, abs(float(now @ np.asarray(start["axis"])))))   # an axis: mod pi
+        return bool(angle > self._threshold(stage, "turn_angle"))
 
     def _caged(self, points: np.ndarray) -> bool:
         """The gripper holds the object: enough of its points lie against the gripper's collision

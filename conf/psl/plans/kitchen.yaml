@@ -43,12 +43,12 @@ skills:
 # 0.40 m ahead of it; push_direction: only the forward part counts, §D.3.1's "moved by X
 # distance forward", +y: a sideways push moves it no nearer). psl.turn_angle's 0.3 and psl.push_distance's 0.05 ended the stage, and
 # with it a single-stage episode, before the simulator counted it. The slide door's 0.07 m lies
-# inside psl.slide_distance's 0.1. Imperfect: a knob's points' mean lies ~1 cm off its axis, so
-# the turn estimated from it is noise (top left burner: 0.29-0.41 rad at 0.2-1.5 rad turned):
-# its stage holds rarely, and a single-stage episode runs to its horizon, success counted.
-# §D.3.1's principal axis of the knob's points does no better here: the knobs look round from
-# the two views (eigenvalue ratio 1.0-1.5 at rest), and the bottom right knob's axis turned the
-# wrong way (0.7 rad at 0.1 turned).
+# inside psl.slide_distance's 0.1. The burner knobs: a knob is its bar (part: the geom at the
+# knob's site; its round base made the whole knob look round from the views) and its turn is
+# the bar's principal axis (turn_by: axis, §D.3.1's "evaluate its principal axis"): the top left
+# knob's reads 0.50, 0.72, 1.00 rad turned 0.5, 0.7, 1.0, the bottom right's 0.60 at 0.6. The
+# bar's centre is on the knob's axis, so the angle of its points' mean (the other hinges'
+# estimate) is noise; for the whole knob it was 0.29-0.41 rad at 0.2-1.5 turned.
 #
 # ms3 ... ms10: the appendix prints no descriptions or plans for them (only which stages they
 # chain, §F.3): COMPOSED HERE from the single tasks' (in tasks/kitchen.py's stage order: K-MS-4
@@ -70,13 +70,19 @@ tasks:
                                  part: {site: slide_site, radius: 0.15}}
       "knob": {stage: light switch, bodies: [lightswitchroot], joint: light_switch, turn_angle: 0.45}
       "top left burner with the red tip": {stage: top left burner, bodies: ["knob 4"], joint: knob_Joint_4,
-                                           turn_angle: 0.67}
+                                           part: {site: knob4_site, radius: 0.01}, turn_by: axis, turn_angle: 0.67}
       "kettle": {stage: kettle, bodies: [kettleroot], push_distance: 0.16, push_direction: [0.0, 1.0]}   # its free joint is on the geom-less body kettle
       "hinge cabinet": {stage: hinge cabinet, bodies: [hingerightdoor], joint: right_hinge_cabinet,
                         part: {site: hinge_site2, radius: 0.15}, turn_angle: 1.2}
-      "bottom right burner knob": {stage: bottom right burner, bodies: ["knob 1"], joint: knob_Joint_1, turn_angle: 0.63}
-      "top right burner knob": {stage: top right burner, bodies: ["knob 3"], joint: knob_Joint_3, turn_angle: 0.63}
-      "bottom left burner knob": {stage: bottom left burner, bodies: ["knob 2"], joint: knob_Joint_2, turn_angle: 0.63}
+      "bottom right burner knob": {stage: bottom right burner, bodies: ["knob 1"], joint: knob_Joint_1,
+                                  part: {site: knob1_site, radius: 0.01}, turn_by: axis,
+                                  turn_angle: 0.63}
+      "top right burner knob": {stage: top right burner, bodies: ["knob 3"], joint: knob_Joint_3,
+                                  part: {site: knob3_site, radius: 0.01}, turn_by: axis,
+                                  turn_angle: 0.63}
+      "bottom left burner knob": {stage: bottom left burner, bodies: ["knob 2"], joint: knob_Joint_2,
+                                  part: {site: knob2_site, radius: 0.01}, turn_by: axis,
+                                  turn_angle: 0.63}
       # Where the kettle goes (upstream's kettle goal, over Burner 4): SayCan's place target.
       # Imperfect: Burner 4 (the flame disc) lies under the hob's ring meshes, geoms of the whole
       # oven's body ovenroot, so no fixed camera sees it at reset (0 pixels); no better body.

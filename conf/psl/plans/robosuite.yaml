@@ -21,6 +21,9 @@
 #                           learner's 25 steps (Meta-World's hand moves <= 1 cm per step); for
 #                           a place target, the height the held object hangs at instead of
 #                           seq.place_height (OS-Assembly's hole, whose wall is near).
+#                   push_direction: [x, y], where only the push's part this way counts (Kitchen's
+#                           kettle: forward); turn_by: axis, a turn read from the principal axis
+#                           of the part's points (a knob's bar), not from their mean's angle.
 #                   grasp_yaws: degrees about the vertical the hand may also be turned by, in
 #                           order, where no "gripper down" pose clears the scene (the door).
 #   stage_operators  (only where the internal operator differs from §G's; none here.)
