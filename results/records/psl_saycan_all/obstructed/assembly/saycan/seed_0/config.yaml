@@ -47,6 +47,9 @@ task:
     waypoint_tolerance: 0.01
   psl:
     stage_horizon: 50
+    control_steps: 1
+    rotation: true
+    end_at_last_stage: true
     lift: 0.02
     cage_margin: 0.01
     cage_points: 5
@@ -149,6 +152,9 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 50
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5
