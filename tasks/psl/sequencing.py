@@ -155,9 +155,9 @@ class Sequencer:
         where = seen.position(self.aim(stage))
         if where is None:
             return None
-        seq, own_height = self.seq, self.grounding[stage.object].get("approach_height")
+        seq, grounding = self.seq, self.grounding[stage.object]
         if stage.operator == "grasp":   # an object's own height over it, if its data has one
-            height = seq["approach_height"] if own_height is None else own_height
+            height = grounding.get("approach_height", seq["approach_height"])
             return where + [0.0, 0.0, back_off * float(height)]
         if stage.operator == "place":   # likewise a target's
             hanging = np.zeros(3)
@@ -165,7 +165,7 @@ class Sequencer:
                 carried = seen.position(held)
                 if carried is not None:
                     hanging = self.ee_position() - carried
-            height = seq["place_height"] if own_height is None else own_height
+            height = grounding.get("approach_height", seq["place_height"])
             return where + [0.0, 0.0, back_off * float(height)] + hanging
         # push / open / close / turn: stand off from the part, on the robot's side of it.
         base = self.scene.data.xpos[self.robot_body_ids[0]]
