@@ -3,7 +3,7 @@
     config.yaml   fully resolved config
     eval.csv      one row per evaluation
     train.csv     training scalars
-    summary.json  status, final metrics, totals, versions, git commit, error
+    summary.json  status, final metrics, totals, versions, machine, git commit, error
     checkpoint/   what resume needs
 
 Every file is written whole to a temporary name and renamed over the old one, so a killed run
@@ -75,6 +75,28 @@ def stack_versions() -> dict[str, str]:
     return versions
 
 
+# Environment variables that pin the CPU kernels torch, MKL, oneDNN and numpy pick at run time.
+# Unpinned, each picks by the processor, and the pick moves a seeded run's last digits: on this
+# project's AVX2 EPYC, ATEN_CPU_CAPABILITY=default or MKL_CBWR=COMPATIBLE each moved a seeded KELO
+# PPO run's first evaluation return in its 8th digit and its training from the first update.
+KERNEL_PINS = ("ATEN_CPU_CAPABILITY", "MKL_CBWR", "ONEDNN_MAX_CPU_ISA", "NPY_DISABLE_CPU_FEATURES")
+
+
+def machine() -> dict[str, str]:
+    """Besides the code, the seed and `threads`, what decides a CPU run's numbers bit for bit: the
+    processor and the kernel paths picked on it (a record replays where all of these agree)."""
+    import torch
+    cpu = platform.processor() or platform.machine()
+    try:
+        cpu = next(line.split(":", 1)[1].strip()
+                   for line in Path("/proc/cpuinfo").read_text().splitlines()
+                   if line.startswith("model name"))
+    except (OSError, StopIteration):   # not Linux, or no model name (e.g. some ARM kernels)
+        pass
+    return {"cpu": cpu, "torch_cpu_capability": torch.backends.cpu.get_cpu_capability(),
+            **{name: os.environ[name] for name in KERNEL_PINS if name in os.environ}}
+
+
 def git_commit() -> str | None:
     try:
         out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
@@ -126,5 +148,6 @@ class RunRecord:
         self.trace_rows = list(checkpoint.get("trace_rows", []))   # older checkpoints: none
 
     def write_summary(self, **fields) -> None:
-        summary = {**fields, "versions": stack_versions(), "git_commit": self.commit}
+        summary = {**fields, "versions": stack_versions(), "machine": machine(),
+                   "git_commit": self.commit}
         atomic_write(self.dir / "summary.json", json.dumps(summary, indent=2, default=float) + "\n")

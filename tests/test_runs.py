@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import torch
 
 import algos
 from bench import plots, pretrained, runner
@@ -127,6 +128,9 @@ def test_record_schema(tmp_path):
         assert key in summary
     assert summary["final_metrics"]["steps_to_target"] == eval_csv.steps_to_target.iloc[-1]
     assert {"torch", "torchrl", "tensordict", "mujoco"} <= set(summary["versions"])
+    # which processor and kernel path made the numbers (a replay elsewhere may differ in them)
+    assert summary["machine"]["cpu"]
+    assert summary["machine"]["torch_cpu_capability"] == torch.backends.cpu.get_cpu_capability()
     assert "env_steps" in pd.read_csv(run / "train.csv").columns
     # rerunning a completed run changes nothing
     before = (run / "eval.csv").read_text()
