@@ -25,11 +25,12 @@ hydra:
     params:
       algo: ppo
 
-# 3 seeds of each (the thesis averages 5; a position-control run is ~1 h on one core here).
+# 5 seeds of each, as the thesis averages 5 runs (Table II). One core a run here: position control
+# ~40-50 min, velocity control ~17-19 min.
 # Table VI is the thesis's training average; these records' final evaluations stand beside it
 # as not_comparable (train.csv's episode_return, its protocol, is logged from the next rerun on).
 sweeps:
-  - {task: "kelo/manipulation,kelo/manipulation_velocity", seed: "0,1,2"}
+  - {task: "kelo/manipulation,kelo/manipulation_velocity", seed: "0,1,2,3,4"}
 
 # One table file per thesis table (results/tables/<file>.{csv,md}), beside the experiment's own.
 table_files:

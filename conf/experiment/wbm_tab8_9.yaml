@@ -23,11 +23,11 @@ hydra:
   sweeper:
     params:
       task: kelo/whole_body
-      seed: 0,1,2
+      seed: 0,1,2,3,4
 
-# 3 seeds each. HRL-pretrained's seeds 0 and 1 predate the arrival rule (their path length averages
-# every episode): the path-length row leaves them out and says so; seed 2 ran over its low levels'
-# seed-2 runs, rerun for it (their checkpoints are not committed: rerun those first).
+# 5 seeds each, as the thesis averages 5 runs (Table II); one core a run here: HRL-pretrained
+# ~10 min, HRL-multiagent ~20 min, flat PPO ~15 min. HRL-pretrained's seed k runs over its low
+# levels' seed-k runs, whose checkpoints are not committed: rerun those first.
 sweeps:
   - {algo: hrl_pretrained,
      algo.nav_run: "results/runs/wbm_tab4_5/kelo/navigation/ppo/seed_${seed}",
