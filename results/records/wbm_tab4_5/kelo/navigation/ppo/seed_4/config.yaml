@@ -130,6 +130,12 @@ algo:
   max_grad_norm: 0.5
   obs_norm: false
   reward_clip: null
+  init: default
+  log_std: state_dependent
+  clip_value: null
+  anneal_lr_steps: null
+  reward_norm: false
+  adam_eps: 1.0e-08
 budget:
   name: cpu
   total_steps: 100000
@@ -142,7 +148,7 @@ name: wbm_tab4_5
 seed: 4
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: stages
@@ -171,11 +177,14 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 25
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3
@@ -187,17 +196,14 @@ psl:
   - learner_steps
   - seq_contacts
 sweeps:
-- task: kelo/navigation
+- task: kelo/navigation,kelo/navigation_active4,kelo/navigation_active8
   algo: ppo,ppo_linear
   seed: 0,1,2,3,4
-- task: kelo/navigation_active4,kelo/navigation_active8
-  algo: ppo,ppo_linear
-  seed: 0
 - task: kelo/navigation
   algo: sac
   budget.total_steps: 40000
   budget.eval_every: 10000
-  seed: 0
+  seed: 0,1,2,3,4
 table_files:
   wbm_tab4:
   - IV
@@ -207,7 +213,8 @@ table:
 - task: kelo/navigation
   algo: ppo
   label: PPO-tanh passive
-  metric: return_mean
+  metric: episode_return
+  from: train
   paper:
     source: wbm_thesis
     table: IV
@@ -217,7 +224,8 @@ table:
 - task: kelo/navigation
   algo: sac
   label: SAC-tanh passive
-  metric: return_mean
+  metric: episode_return
+  from: train
   variant: budget.eval_every=10000,budget.total_steps=40000
   paper:
     source: wbm_thesis
@@ -228,7 +236,8 @@ table:
 - task: kelo/navigation
   algo: ppo_linear
   label: PPO-linear passive
-  metric: return_mean
+  metric: episode_return
+  from: train
   paper:
     source: wbm_thesis
     table: IV
@@ -238,7 +247,8 @@ table:
 - task: kelo/navigation_active4
   algo: ppo
   label: PPO-tanh active-4
-  metric: return_mean
+  metric: episode_return
+  from: train
   paper:
     source: wbm_thesis
     table: IV
@@ -248,7 +258,8 @@ table:
 - task: kelo/navigation_active8
   algo: ppo
   label: PPO-tanh active-8
-  metric: return_mean
+  metric: episode_return
+  from: train
   paper:
     source: wbm_thesis
     table: IV
@@ -258,7 +269,8 @@ table:
 - task: kelo/navigation_active4
   algo: ppo_linear
   label: PPO-linear active-4
-  metric: return_mean
+  metric: episode_return
+  from: train
   paper:
     source: wbm_thesis
     table: IV
@@ -268,7 +280,8 @@ table:
 - task: kelo/navigation_active8
   algo: ppo_linear
   label: PPO-linear active-8
-  metric: return_mean
+  metric: episode_return
+  from: train
   paper:
     source: wbm_thesis
     table: IV
