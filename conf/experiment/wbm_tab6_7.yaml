@@ -25,8 +25,8 @@ hydra:
     params:
       algo: ppo
 
-# 5 seeds of each, as the thesis averages 5 runs (Table II). One core a run here: position control
-# ~40-50 min, velocity control ~17-19 min.
+# 5 seeds of each, as the thesis averages 5 runs (Table II). One core a run, by host: position control
+# 38-81 min, velocity control 16-19 min.
 # Table VI is the thesis's training average; these records' final evaluations stand beside it
 # as not_comparable (train.csv's episode_return, its protocol, is logged from the next rerun on).
 sweeps:
