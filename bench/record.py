@@ -86,13 +86,12 @@ def machine() -> dict[str, str]:
     """Besides the code, the seed and `threads`, what decides a CPU run's numbers bit for bit: the
     processor and the kernel paths picked on it (a record replays where all of these agree)."""
     import torch
-    cpu = platform.processor() or platform.machine()
     try:
         cpu = next(line.split(":", 1)[1].strip()
                    for line in Path("/proc/cpuinfo").read_text().splitlines()
                    if line.startswith("model name"))
     except (OSError, StopIteration):   # not Linux, or no model name (e.g. some ARM kernels)
-        pass
+        cpu = platform.processor() or platform.machine()
     return {"cpu": cpu, "torch_cpu_capability": torch.backends.cpu.get_cpu_capability(),
             **{name: os.environ[name] for name in KERNEL_PINS if name in os.environ}}
 
