@@ -235,7 +235,9 @@ class PPO(Algorithm):
         minibatch mean; the coefficients and clip bounds are ClipPPOLoss's own buffers."""
         reference = self.loss   # ClipPPOLoss: its coefficients and bounds
         advantage = minibatch["advantage"]
-        advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(ADVANTAGE_EPS)
+        if advantage.numel() > 1:   # as ClipPPOLoss: one sample has no std (a level of the
+            # hierarchy that acted once in a batch leaves a one-sample last minibatch: NaN)
+            advantage = (advantage - advantage.mean()) / advantage.std().clamp_min(ADVANTAGE_EPS)
         head = self.policy_net(minibatch["observation"])
         if self.tanh is not None:
             dist = None

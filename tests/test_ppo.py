@@ -172,10 +172,13 @@ LOSS_CASES = {
 }
 
 
+@pytest.mark.parametrize("size", [32, 1])
 @pytest.mark.parametrize("case", list(LOSS_CASES))
-def test_the_loss_is_torchrls_clipppoloss_to_the_last_bit(case):
+def test_the_loss_is_torchrls_clipppoloss_to_the_last_bit(case, size):
     """PPO.losses against ClipPPOLoss on one minibatch of a trained-on batch, from the same random
-    state: every term and every gradient equal, not close."""
+    state: every term and every gradient equal, not close. A minibatch of one sample (a level of
+    the hierarchy that acted once in a batch) has no advantage std: ClipPPOLoss leaves its
+    advantage as it is, where standardising it gave NaN and ended a run as diverged."""
     algo, action_spec, *overrides = LOSS_CASES[case]
     cfg = compose_cfg("task=ur10/reach_continuous", algo, "algo.frames_per_batch=64",
                       "algo.minibatch_size=32", "algo.epochs=2", "algo.clip_epsilon=0.1",
@@ -189,7 +192,7 @@ def test_the_loss_is_torchrls_clipppoloss_to_the_last_bit(case):
     ppo.update(batch)                   # the policy moves off the acting one: ratios != 1, clips
     with torch.no_grad():
         ppo.advantage(batch)
-    index = torch.randperm(64)[:32]
+    index = torch.randperm(64)[:size]
     results = []
     for compute in (lambda: ppo.loss(batch[index]),
                     lambda: ppo.losses({k: batch.get(k)[index] for k in ppo_module.LOSS_KEYS})):
@@ -204,4 +207,5 @@ def test_the_loss_is_torchrls_clipppoloss_to_the_last_bit(case):
     for key, value in reference.items():
         assert torch.equal(ours[key], value), (key, ours[key], value)
     assert all(torch.equal(a, b) for a, b in zip(our_grads, reference_grads, strict=True))
+    assert all(value.isfinite().all() for value in ours.values())
     assert reference["loss_objective"] != 0 and any(g.abs().sum() > 0 for g in our_grads)
