@@ -24,6 +24,11 @@ os.environ.setdefault("LP_NUM_THREADS", "0")
 # Mesa's shader disk cache writes from a thread of its own: a fork taken while that thread holds
 # its queue's lock renders into a deadlock (seen: the PSL chaining test hung under `-n 1`).
 os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
+# llvmpipe compiles every GL context's shaders through LLVM's optimisation passes: 2.4 s of a
+# robosuite renderer's first 84x84 frame, 0.9 s without them (GALLIVM_PERF=nopt). The frames are
+# bit-identical (robosuite, Meta-World, Kitchen, DMC); each draws ~20% slower, which the few
+# frames of a test's run never pay back (a long run's thousands do: set here only).
+os.environ.setdefault("GALLIVM_PERF", "nopt")
 
 import algos
 import bench.train  # noqa: F401 - preloaded: every forked CLI run starts with it imported
