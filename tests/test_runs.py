@@ -52,12 +52,20 @@ SHORT_EPISODES = {"kelo": "task.max_episode_steps=100 task.eval_max_episode_step
                      for family in MANIPULATION}}
 
 
+# DrQ-v2's 1024-unit actor and critics (the official size) cost ~2 s of orthogonal init (QR) a
+# build, more than a smoke run's ten steps: the same code at 64 units.
+SMOKE_ALGO_OVERRIDES = {"drqv2": ("algo.hidden_dim=64",)}
+
+
 def _short(task: str) -> str:
     return f"{task} {SHORT_EPISODES.get(task.split('/')[0], '')}".strip()
 
 
+# DMC from pixels at 20-step episodes over 40 steps: each step renders a frame (~20 ms, half of
+# it dm_control making a camera for it) and runs the encoder on it.
+_PIXEL_DMC = "dmc/cartpole_swingup task.max_episode_steps=20 budget.total_steps=40 task.obs=fixed"
 SMOKE_TASKS = ([_short(t) for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
-               + [_short("dmc/cartpole_swingup") + " task.obs=fixed"])
+               + [_PIXEL_DMC])
 # CleanRL's presets are options of sac.py and ppo.py: one task each, not every task again.
 PRESETS = {"sac_cleanrl": "ur10/reach_continuous", "ppo_cleanrl": "dmc/cartpole_swingup"}
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
@@ -93,7 +101,8 @@ def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
     builds the task for its specs once per test process; the run in a fork, which reuses that
     build's compiled scene."""
     task, *extra = task.split()
-    cfg = compose_cfg(f"task={task}", f"algo={algo}", "budget=smoke", "progress=false", *extra)
+    cfg = compose_cfg(f"task={task}", f"algo={algo}", "budget=smoke", "progress=false", *extra,
+                      *SMOKE_ALGO_OVERRIDES.get(algo, ()))
     validate(cfg)
     summary = in_fork(runner.train, cfg, tmp_path / "run")
     assert summary["status"] == "completed", summary.get("traceback")
