@@ -26,7 +26,7 @@ hydra:
       seed: 0,1,2,3,4
 
 # 5 seeds each, as the thesis averages 5 runs (Table II); one core a run, by host: HRL-pretrained
-# 9-23 min, HRL-multiagent ~20 min, flat PPO ~15 min. HRL-pretrained's seed k runs over its low
+# 9-23 min, HRL-multiagent 18-42 min, flat PPO ~15 min. HRL-pretrained's seed k runs over its low
 # levels' seed-k runs, whose checkpoints are not committed: rerun those first.
 sweeps:
   - {algo: hrl_pretrained,
