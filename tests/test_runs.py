@@ -63,9 +63,9 @@ def _short(task: str) -> str:
 
 # DMC from pixels at 20-step episodes over 40 steps: each step renders a frame (~20 ms, half of
 # it dm_control making a camera for it) and runs the encoder on it.
-_PIXEL_DMC = "dmc/cartpole_swingup task.max_episode_steps=20 budget.total_steps=40 task.obs=fixed"
+PIXEL_DMC = "dmc/cartpole_swingup task.max_episode_steps=20 budget.total_steps=40 task.obs=fixed"
 SMOKE_TASKS = ([_short(t) for t in TASK_CONFIGS if not t.startswith(MANIPULATION)]
-               + [_PIXEL_DMC])
+               + [PIXEL_DMC])
 # CleanRL's presets are options of sac.py and ppo.py: one task each, not every task again.
 PRESETS = {"sac_cleanrl": "ur10/reach_continuous", "ppo_cleanrl": "dmc/cartpole_swingup"}
 PAIRS = [(task, algo) for task in SMOKE_TASKS for algo in options("algo")
