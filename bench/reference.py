@@ -20,6 +20,7 @@ from bench.stats import (
     arrival,
     estimate,
     left_out_before_arrival_rule,
+    one_variant,
     printed_spread_interval,
     runs_for_row,
     table_row_values,
@@ -169,7 +170,7 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
     """One row of a `table:` (its task, algo, metric and paper reference) over the runs of its
     experiment: ours (IQM, 95% CI, mean, n seeds, arrival, budget), the paper's, the verdict.
     Every table file, the leaderboard and the bars in the plots are made of these rows."""
-    mine = runs_for_row(runs, spec)
+    mine = one_variant(runs_for_row(runs, spec), spec)
     values = table_row_values(mine, spec)
     ref = reference(spec.get("paper"), table)
     protocol = our_protocol(spec)

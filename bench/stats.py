@@ -231,6 +231,19 @@ def runs_for_row(runs: pd.DataFrame, spec: dict) -> pd.DataFrame:
     return _rows_of(runs, spec, variant_ok)
 
 
+def one_variant(mine: pd.DataFrame, spec: dict) -> pd.DataFrame:
+    """A table row's runs, all of one configuration: a mapping that several variants include
+    would average seeds of different settings into one IQM (psl_bad_plan's reference row once
+    pooled 15 runs of six psl_tab_c2 variants). The leaderboard splits such a pool per variant;
+    a table row names one."""
+    if len(variants := sorted(set(mine.variant))) > 1:
+        raise ValueError(
+            f"the table row {spec['task']} {spec['algo']} {spec.get('label', '')!r} (variant "
+            f"{spec.get('variant')!r}) matches runs of {len(variants)} variants: "
+            f"{'; '.join(v or '(none)' for v in variants)}; name one exactly, as a string")
+    return mine
+
+
 def _rows_of(runs: pd.DataFrame, spec: dict, also=None, status: str | None = None):
     """The runs of the spec's task and algo (and `status`, and where `also` holds): one boolean
     index built in Python, not a pandas comparison per column (a row has a few runs, and

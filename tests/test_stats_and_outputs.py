@@ -188,6 +188,18 @@ def test_a_table_row_takes_the_runs_of_its_own_variant():
     assert runs_for_row(only_variants, {"task": "t", "algo": "a"}).index.tolist() == [0, 1, 2]
 
 
+def test_a_table_row_never_pools_the_seeds_of_two_variants():
+    from bench.stats import one_variant, runs_for_row
+    runs = pd.DataFrame({"task": ["t"] * 3, "algo": ["a"] * 3,
+                         "variant": ["task.method=psl", "psl.stage_horizon=50,task.method=psl",
+                                     "task.method=psl"]})
+    exact = {"task": "t", "algo": "a", "variant": "task.method=psl"}
+    assert one_variant(runs_for_row(runs, exact), exact).index.tolist() == [0, 2]
+    for row in ({**exact, "variant": {"task.method": "psl"}}, {"task": "t", "algo": "a"}):
+        with pytest.raises(ValueError, match="matches runs of 2 variants"):
+            one_variant(runs_for_row(runs, row), row)
+
+
 def test_experiments_list_their_sweeps():
     from bench.reference import experiment_sweeps
     assert experiment_sweeps("ur10_tab4_5") == []          # one sweep, from hydra.sweeper.params

@@ -37,11 +37,11 @@ table:
      reach: converged, x: episodes}
   - {task: metaworld/hammer, algo: sac, label: "PSL, wrong plan (SAC, local state)", metric: success_rate,
      reach: converged, x: episodes}
-  - {experiment: psl_tab_c2, task: metaworld/bin_picking, algo: sac, variant: {task.method: psl},
+  - {experiment: psl_tab_c2, task: metaworld/bin_picking, algo: sac, variant: "task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state)", metric: success_rate}
-  - {experiment: psl_tab_c2, task: metaworld/assembly, algo: sac, variant: {task.method: psl},
+  - {experiment: psl_tab_c2, task: metaworld/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state)", metric: success_rate}
-  - {experiment: psl_tab_c2, task: metaworld/hammer, algo: sac, variant: {task.method: psl},
+  - {experiment: psl_tab_c2, task: metaworld/hammer, algo: sac, variant: "task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state)", metric: success_rate}
   - {experiment: psl_tab_c2, task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
   - {experiment: psl_tab_c2, task: metaworld/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate}

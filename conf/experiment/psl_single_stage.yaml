@@ -24,105 +24,177 @@ hydra:
 
 sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac}
+  # SAC's temperature from 0.01 (the rows at the end say why)
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01}
   - {algo: sac}
 
 table:
-  - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: robosuite/lift, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/lift, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: robosuite/lift, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: robosuite/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: robosuite/lift, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: robosuite/door, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/door, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: robosuite/door, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: robosuite/door, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: robosuite/door, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/disassemble, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: metaworld/disassemble, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/disassemble, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: metaworld/disassemble, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: metaworld/disassemble, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/microwave, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/microwave, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/microwave, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: kitchen/microwave, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/microwave, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/slide_cabinet, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/slide_cabinet, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/slide_cabinet, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: kitchen/slide_cabinet, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/slide_cabinet, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/light_switch, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/light_switch, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/light_switch, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: kitchen/light_switch, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/light_switch, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/top_left_burner, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/top_left_burner, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/top_left_burner, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: kitchen/top_left_burner, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/top_left_burner, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/kettle, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: kitchen/kettle, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/kettle, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: kitchen/kettle, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: kitchen/kettle, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/lift, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/lift, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/lift, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: obstructed/lift, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/lift, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/push, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/push, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/push, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: obstructed/push, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/push, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
-  - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/assembly, algo: sac, label: "E2E (SAC, state)", metric: success_rate}
-  - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: obstructed/assembly, algo: sac, variant: {task.method: psl}, label: "PSL (SAC, local state)",
+  - {task: obstructed/assembly, algo: sac, variant: "task.method=psl,task.obs=local_state", label: "PSL (SAC, local state)",
      metric: stages_completed}
+  # SAC's temperature from 0.01, not SB3's 1.0: the suites' rewards are <= 1 a step (robosuite's
+  # scaled dense reward, Kitchen's sparse one), below the entropy bonus of alpha ~ 1 (~4.6 nats a step);
+  # at Adam's rate alpha falls below 0.05 only after ~10k updates, and the runs above first
+  # succeed after 12.5k-20k learner steps.
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/door, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/door, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: metaworld/disassemble, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: metaworld/disassemble, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/microwave, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/microwave, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/slide_cabinet, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/slide_cabinet, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/light_switch, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/light_switch, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/top_left_burner, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/top_left_burner, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/kettle, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/kettle, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/lift, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/lift, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/push, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/push, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/assembly, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/assembly, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
+     metric: success_rate, reach: converged, x: episodes}
