@@ -26,7 +26,7 @@ hydra:
       algo: ppo
 
 # 5 seeds of each, as the thesis averages 5 runs (Table II). One core a run, by host: position control
-# 38-81 min, velocity control 16-30 min.
+# 38-81 min, velocity control 16-41 min.
 # Table VI is the thesis's training average; these records' final evaluations stand beside it
 # as not_comparable (train.csv's episode_return, its protocol, is logged from the next rerun on).
 sweeps:
