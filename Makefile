@@ -32,12 +32,13 @@ demo: $(STAMP)
 	$(PY) -m bench.leaderboard --records $(DEMO_RUNS) --out $(DEMO_RUNS)/leaderboard.csv --show $(DEMO_TASK)/dqn
 	$(PY) -m bench.plots --records $(DEMO_RUNS) --out plots
 
+# --durations=25: each run, CI's included, lists its 25 slowest tests (where the minutes go)
 test: $(STAMP)
 	$(VENV)/bin/ruff check .
-	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1 -m "not extended"
+	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1 --durations=25 -m "not extended"
 
 test-extended: $(STAMP)
-	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1 -m extended
+	MUJOCO_GL=egl $(PY) -m pytest -n $(TEST_JOBS) --maxschedchunk=1 --durations=25 -m extended
 
 # Regenerate every committed result from the committed records (no training).
 leaderboard: $(STAMP)

@@ -67,8 +67,16 @@ class SAC(Algorithm):
             MLP(in_features=obs_dim, out_features=2 * act_dim, num_cells=hidden,
                 activation_class=torch.nn.ReLU),
             BoundedLogStd(*bounds) if bounds else NormalParamExtractor())
+        # Optionally a LayerNorm (no affine) between each hidden layer of the Q-networks and its
+        # ReLU, where DroQ and RLPD put theirs: it bounds how far Q can extrapolate when the
+        # rewards jump (PSL's first successes: see reward_scale below).
+        self.critic_layer_norm = bool(cfg.get("critic_layer_norm", False))
         self.q_net = MLP(in_features=obs_dim + act_dim, out_features=1, num_cells=hidden,
-                         activation_class=torch.nn.ReLU)
+                         activation_class=torch.nn.ReLU,
+                         **({"norm_class": torch.nn.LayerNorm,
+                             "norm_kwargs": [{"normalized_shape": width,
+                                              "elementwise_affine": False} for width in hidden]}
+                            if self.critic_layer_norm else {}))
         self.q_params = twin_parameters(self.q_net)
         self.q_target = {name: param.detach().clone() for name, param in self.q_params.items()}
         self.q_layers = [name.removesuffix(".weight") for name in self.q_params
@@ -117,6 +125,8 @@ class SAC(Algorithm):
             x = torch.matmul(x, params[f"{layer}.weight"].transpose(-1, -2)) \
                 + params[f"{layer}.bias"].unsqueeze(-2)
             if i < len(self.q_layers) - 1:
+                if self.critic_layer_norm:
+                    x = torch.nn.functional.layer_norm(x, x.shape[-1:])
                 x = torch.relu(x)
         return x
 

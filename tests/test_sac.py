@@ -1,4 +1,6 @@
-"""SAC's CleanRL options (algos/sac.py, conf/algo/sac_cleanrl.yaml)."""
+"""SAC (algos/sac.py): its loss against TorchRL's SACLoss, and its options (CleanRL's, the
+critic's LayerNorm)."""
+import pytest
 import torch
 from tensordict import TensorDict
 from torchrl.data import Bounded, Composite, Unbounded
@@ -81,11 +83,16 @@ def _sacloss_beside(sac):
     return loss
 
 
-def test_the_loss_is_torchrls_sacloss_to_the_last_bit():
+@pytest.mark.parametrize("critic", ["plain", "layer_norm"])
+def test_the_loss_is_torchrls_sacloss_to_the_last_bit(critic):
     """The SAC loss written out on tensors gives SACLoss's values and gradients exactly (the
-    committed SAC records were made with SACLoss), on bounds that are (-1, 1) and that are not."""
+    committed SAC records were made with SACLoss), on bounds that are (-1, 1) and that are not;
+    with `critic_layer_norm`, SACLoss's Q-networks are TorchRL's MLP with a LayerNorm before
+    each hidden ReLU."""
     for low in (-1.0, -2.0):
-        sac = _sac("sac")
+        sac = _sac("sac", f"algo.critic_layer_norm={critic == 'layer_norm'}")
+        assert any(isinstance(m, torch.nn.LayerNorm) for m in sac.q_net) == \
+            (critic == "layer_norm")
         sac.action_spec = Bounded(low, 1.0, shape=(2,))
         sac.tanh = TanhGaussian(sac.action_spec)
         with torch.no_grad():   # targets apart from the online twins, as after some updates

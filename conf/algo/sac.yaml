@@ -10,6 +10,7 @@ learning_starts: 5000        # uniform random actions before learning (CleanRL: 
 updates_per_step: 1.0
 alpha_init: 1.0
 reward_scale: 1.0            # rewards are learnt from multiplied by this (returns are recorded unscaled)
+critic_layer_norm: false     # LayerNorm (no affine) before each hidden ReLU of the Q-networks (DroQ, RLPD)
 # CleanRL's variant sets these (conf/algo/sac_cleanrl.yaml); null / 1: as SB3
 q_lr: null                   # Q-networks' learning rate (null: lr)
 alpha_lr: null               # temperature's learning rate (null: lr)

@@ -26,6 +26,13 @@ sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac}
   # SAC's temperature from 0.01 (the rows at the end say why)
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01}
+  # RS-Lift with its last stage run to the horizon (a lifted cube earns 1.0 a step while it
+  # stays up, against ~0.5 for hovering by it: ended at the lift, the success's one step is all
+  # the critic sees of it), SAC's temperature from 1.0 and from 0.1
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.end_at_last_stage: "False",
+     task: robosuite/lift}
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.end_at_last_stage: "False",
+     algo.alpha_init: 0.1, task: robosuite/lift}
   - {algo: sac}
 
 table:
@@ -198,3 +205,15 @@ table:
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/assembly, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
      metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/lift, algo: sac, variant: "psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, last stage to its horizon)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps, the last stage run to its 25 steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, variant: "psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, last stage to its horizon)", metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.1,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, last stage to its horizon, alpha from 0.1)", metric: success_rate, comparable: false,
+     note: "SAC on local state at 20k learner steps, the last stage run to its 25 steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.1,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, last stage to its horizon, alpha from 0.1)", metric: success_rate, reach: converged, x: episodes}
