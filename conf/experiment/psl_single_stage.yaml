@@ -28,11 +28,18 @@ sweeps:
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01}
   # RS-Lift with its last stage run to the horizon (a lifted cube earns 1.0 a step while it
   # stays up, against ~0.5 for hovering by it: ended at the lift, the success's one step is all
-  # the critic sees of it), SAC's temperature from 1.0 and from 0.1
-  - {task.method: psl, task.obs: local_state, algo: sac, psl.end_at_last_stage: "False",
-     task: robosuite/lift}
+  # the critic sees of it), SAC's temperature from 0.1 (from 1.0 a run is the plain one to the
+  # bit until its first success)
   - {task.method: psl, task.obs: local_state, algo: sac, psl.end_at_last_stage: "False",
      algo.alpha_init: 0.1, task: robosuite/lift}
+  # ... and RS-Lift with the temperature from 0.01 and a LayerNorm in the critics (algo.critic_layer_norm):
+  # from 0.01 alone it lifted in 3 of 10 episodes at 7.5k and lost it by 10k
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     algo.critic_layer_norm: "True", task: robosuite/lift}
+  # ... and with LayerNorm critics at 4 updates a learner step (the temperature from 1.0 then
+  # falls 4x as fast; an update is ~10 ms beside a PSL step's ~80 ms of rendering)
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.critic_layer_norm: "True",
+     algo.updates_per_step: 4, task: robosuite/lift}
   - {algo: sac}
 
 table:
@@ -205,15 +212,21 @@ table:
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/assembly, algo: sac, variant: "algo.alpha_init=0.01,task.method=psl,task.obs=local_state", label: "PSL (SAC, local state, alpha from 0.01)",
      metric: success_rate, reach: converged, x: episodes}
-  - {task: robosuite/lift, algo: sac, variant: "psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, last stage to its horizon)", metric: success_rate, comparable: false,
-     note: "SAC on local state at 20k learner steps, the last stage run to its 25 steps; the paper: DrQ-v2 on the wrist camera",
-     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
-  - {task: robosuite/lift, algo: sac, variant: "psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, last stage to its horizon)", metric: success_rate, reach: converged, x: episodes}
   - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.1,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, last stage to its horizon, alpha from 0.1)", metric: success_rate, comparable: false,
      note: "SAC on local state at 20k learner steps, the last stage run to its 25 steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.1,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, last stage to its horizon, alpha from 0.1)", metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01, LayerNorm critics) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/lift, algo: sac, variant: "algo.critic_layer_norm=True,algo.updates_per_step=4,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, LayerNorm critics, 4 updates a step)", metric: success_rate, comparable: false,
+     note: "SAC (LayerNorm critics, 4 updates a learner step) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, variant: "algo.critic_layer_norm=True,algo.updates_per_step=4,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, LayerNorm critics, 4 updates a step)", metric: success_rate, reach: converged, x: episodes}
