@@ -1,9 +1,6 @@
 """gym adapter: specs, its TaskInfo, and resume, mid-episode and of a killed run."""
 import json
-import os
 import signal
-import subprocess
-import sys
 import time
 
 import gymnasium
@@ -14,7 +11,7 @@ from torchrl.envs.utils import check_env_specs
 
 import tasks
 from bench.record import CHECKPOINT
-from tests.conftest import ROOT, compose_cfg, run_cli
+from tests.conftest import ForkedCli, compose_cfg, run_cli
 from tests.test_dmc import resume_replays
 
 
@@ -63,14 +60,11 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path):
     1000 steps) and before learning starts, then resume: the same eval.csv and train.csv as an
     uninterrupted run. (tests/test_runs.py checks the other families the same way.)"""
     overrides = ["task=gym/half_cheetah", "task.max_episode_steps=50", "algo=sac",
-                 "budget=smoke", "budget.total_steps=750", "budget.eval_every=250",
+                 "budget=smoke", "budget.total_steps=500", "budget.eval_every=250",
                  "algo.learning_starts=256", "algo.batch_size=64", "progress=false"]
     whole, killed = tmp_path / "whole", tmp_path / "killed"
     assert run_cli("bench.train", *overrides, f"hydra.run.dir={whole}").returncode == 0
-    process = subprocess.Popen([sys.executable, "-m", "bench.train", *overrides,
-                                f"hydra.run.dir={killed}"], cwd=ROOT,
-                               env={**os.environ, "PYTHONPATH": str(ROOT)},
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    process = ForkedCli("bench.train", *overrides, f"hydra.run.dir={killed}")
     deadline = time.time() + 300
     while time.time() < deadline and process.poll() is None:
         eval_csv, saved = killed / "eval.csv", killed / CHECKPOINT

@@ -3,8 +3,6 @@ import functools
 import json
 import os
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -15,9 +13,9 @@ import torch
 import algos
 from bench import plots, pretrained, runner
 from bench.config import options, task_specs, validate
-from bench.record import EVAL_COLUMNS
+from bench.record import CHECKPOINT, EVAL_COLUMNS
 from bench.reliability import KILL_RUNS
-from tests.conftest import ROOT, ForkedCli, compose_cfg, in_fork, run_cli
+from tests.conftest import ForkedCli, compose_cfg, in_fork, run_cli
 
 
 @functools.cache
@@ -43,12 +41,13 @@ def _can_act(task: str, algo: str) -> bool:
 MANIPULATION = ("robosuite", "metaworld", "kitchen", "obstructed")
 TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
 # Smoke runs check the pipeline, not learning: episodes cut short where a family's are long (a
-# KELO navigation evaluation is 4 episodes of up to 1200 steps, 48x a 300-step smoke run) and
-# the manipulation suites' (renderer-bound, 25-55 ms an image) at 5 steps, over 10 training steps.
-SHORT_EPISODES = {"kelo": "task.max_episode_steps=100 task.eval_max_episode_steps=100",
+# KELO navigation evaluation is 4 episodes of up to 1200 steps, 48x a 300-step smoke run: at 50
+# steps each, the evaluations still play all 4 goals) and the manipulation suites'
+# (renderer-bound, 40-55 ms an image) at 3 steps, over 6 training steps.
+SHORT_EPISODES = {"kelo": "task.max_episode_steps=100 task.eval_max_episode_steps=50",
                   # DMC's and gym's episodes run 500 and 1000 steps, and each evaluation plays one
                   **{family: "task.max_episode_steps=100" for family in ("dmc", "gym")},
-                  **{family: "task.horizon=5 budget.total_steps=10 budget.eval_every=10"
+                  **{family: "task.horizon=3 budget.total_steps=6 budget.eval_every=6"
                      for family in MANIPULATION}}
 
 
@@ -81,9 +80,11 @@ PAIRS += [(_short(task), algo)
           for algo in options("algo")
           if algo not in ("sac", "drqv2", *PRESETS) and _can_act(task, algo)]
 # PSL's env under its learners: SAC on the local state, DrQ-v2 on the wrist camera (PSL's own).
-# One task of each suite, each learner.
+# One task of each suite, each learner, at 5-step stages over 10 steps (each episode's reset runs
+# the Sequencing: vision, IK and a motion plan); learning across a kill is test_killed_run's.
 PSL_TASKS = ("robosuite/lift", "metaworld/assembly", "kitchen/microwave", "obstructed/push")
-PAIRS += [(f"{task} task.method=psl task.obs={obs}", algo) for task in PSL_TASKS
+PSL_SHORT = "psl.stage_horizon=5 budget.total_steps=10 budget.eval_every=10"
+PAIRS += [(f"{task} task.method=psl task.obs={obs} {PSL_SHORT}", algo) for task in PSL_TASKS
           for obs, algo in (("local_state", "sac"), ("wrist", "drqv2"))]
 
 
@@ -92,9 +93,17 @@ def train(run_dir: Path, *overrides, timeout=600):
                    timeout=timeout)
 
 
+def _pair_id(task: str, algo: str) -> str:
+    """The task, the options that make the pair (not the ones that shorten it) and the algo."""
+    shortening = ("budget.", "task.horizon=", "task.max_episode_steps=",
+                  "task.eval_max_episode_steps=", "psl.stage_horizon=")
+    return " ".join(o for o in task.split() if not o.startswith(shortening)) + f"-{algo}"
+
+
 @pytest.mark.parametrize("task,algo", [
-    pytest.param(task, algo, marks=pytest.mark.slow)
-    if "task.method=psl" in task or algo == "drqv2" else (task, algo) for task, algo in PAIRS])
+    pytest.param(task, algo, id=_pair_id(task, algo),
+                 marks=[pytest.mark.slow] if "task.method=psl" in task or algo == "drqv2" else [])
+    for task, algo in PAIRS])
 def test_every_task_and_algo_at_smoke_budget(tmp_path, task, algo):
     """The run's config check and the runner, as `bench.train` calls them (the command line
     around them is the same for every pair: the tests below run it). The check runs here, and
@@ -170,7 +179,7 @@ def _eval_without_wall(run: Path) -> pd.DataFrame:
 
 @pytest.mark.parametrize("algo", ["dqn", "qlearning", "random"])
 def test_same_seed_same_eval_csv(tmp_path, algo):
-    overrides = [f"algo={algo}", "budget=smoke", "budget.total_steps=1300", "budget.eval_every=325",
+    overrides = [f"algo={algo}", "budget=smoke", "budget.total_steps=650", "budget.eval_every=325",
                  "algo.learning_starts_batches=2" if algo == "dqn" else "seed=3"]
     for name in ("a", "b"):
         assert train(tmp_path / name, *overrides).returncode == 0
@@ -182,18 +191,30 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
         algo == "qlearning"  # an untrained greedy table can score identically across seeds
 
 
+def _with(overrides: list[str], values: dict) -> list[str]:
+    """`overrides` with the values of the keys in `values` replaced."""
+    return [f"{key}={values[key]}" if (key := o.split("=")[0]) in values else o for o in overrides]
+
+
 RESUMABLE = {
-    **KILL_RUNS,   # what bench.reliability kills at random times
-    # ... but DrQ-v2 on 100-step episodes: its replay samples completed episodes only, so on DMC's
-    # 500-step ones learning starts late and the test took ~4 min (the same code runs)
-    "drqv2": [*(o for o in KILL_RUNS["drqv2"]
-                if not o.startswith(("budget.total_steps=", "budget.eval_every="))),
-              "task.max_episode_steps=100", "budget.total_steps=400", "budget.eval_every=100"],
+    # What bench.reliability kills at random times, at half its length: each kill (after the
+    # second evaluation) still lands with learning under way, and half the steps are half the
+    # test (bench.reliability runs them 4x longer: a kill anywhere in learning).
+    "dqn": _with(KILL_RUNS["dqn"], {"budget.total_steps": 600, "budget.eval_every": 150}),
+    "sac": _with(KILL_RUNS["sac"], {"budget.total_steps": 400, "budget.eval_every": 100,
+                                    "algo.learning_starts": 128}),
+    "ppo": _with(KILL_RUNS["ppo"], {"budget.total_steps": 600, "budget.eval_every": 150,
+                                    "algo.frames_per_batch": 75}),
+    # DrQ-v2's replay samples completed episodes only: 50-step ones, learning from the second
+    "drqv2": [*_with(KILL_RUNS["drqv2"], {"budget.total_steps": 200, "budget.eval_every": 50,
+                                          "algo.num_seed_frames": 120,
+                                          "algo.num_expl_steps": 20}),
+              "task.max_episode_steps=50"],
     # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
     # and the Sequencing state come back from the checkpoint
     "psl_sac": ["task=metaworld/assembly", "task.method=psl", "task.obs=local_state",
-                "algo=sac", "budget.total_steps=300", "budget.eval_every=75",
-                "budget.eval_episodes=2", "algo.learning_starts=64", "algo.batch_size=64"],
+                "algo=sac", "budget.total_steps=150", "budget.eval_every=50",
+                "budget.eval_episodes=1", "algo.learning_starts=32", "algo.batch_size=32"],
     # three learners, an option running across the kill, and a high-level transition left open
     # at a batch end
     "hrl_joint": ["task=kelo/whole_body", "task.max_episode_steps=120",
@@ -214,8 +235,10 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     process = ForkedCli("bench.train", *overrides, "progress=false", f"hydra.run.dir={killed}")
     deadline = time.time() + 300
     while time.time() < deadline and process.poll() is None:
-        eval_csv = killed / "eval.csv"
-        if eval_csv.exists() and len(eval_csv.read_text().splitlines()) >= 4:  # 2 evals after 0
+        eval_csv, saved = killed / "eval.csv", killed / CHECKPOINT
+        # the second evaluation after step 0 written, and the checkpoint after it
+        if eval_csv.exists() and len(eval_csv.read_text().splitlines()) >= 4 \
+                and saved.stat().st_mtime_ns > eval_csv.stat().st_mtime_ns:
             process.send_signal(signal.SIGKILL)  # no chance to save anything on the way out
             break
         time.sleep(0.05)
@@ -223,6 +246,8 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     assert process.returncode == -signal.SIGKILL, "the run finished before it could be killed"
     assert not (killed / "summary.json").exists() or \
         json.loads((killed / "summary.json").read_text())["status"] != "completed"
+    # the checkpoint it resumes from was written with learning under way
+    assert torch.load(killed / CHECKPOINT, weights_only=False)["counters"]["updates"] > 0
 
     resumed = train(killed, *overrides)
     assert resumed.returncode == 0, resumed.stderr[-2000:]
@@ -237,9 +262,9 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
 @pytest.mark.slow
 def test_a_checkpoint_write_that_fails_midway_leaves_the_previous_one_to_resume(tmp_path,
                                                                                monkeypatch):
-    """Disk full while the fourth checkpoint (600 steps) is being written: the write stops
+    """Disk full while the fourth checkpoint (300 steps) is being written: the write stops
     half-way, the run is recorded as failed, no temporary file is left, and the same command
-    resumes from the third (400 steps, learning under way) to the uninterrupted run's eval.csv
+    resumes from the third (200 steps, learning under way) to the uninterrupted run's eval.csv
     and train.csv."""
     import errno
     overrides = [*RESUMABLE["sac"], "budget=smoke"]
@@ -267,9 +292,8 @@ def test_a_checkpoint_write_that_fails_midway_leaves_the_previous_one_to_resume(
     summary = json.loads((run / "summary.json").read_text())
     assert summary["status"] == "failed" and "No space left on device" in summary["error"]
     assert sorted(p.name for p in (run / "checkpoint").iterdir()) == ["state.pt"]
-    import torch
-    state = torch.load(run / "checkpoint" / "state.pt", weights_only=False)
-    assert state["counters"]["env_steps"] == 400 and state["counters"]["updates"] > 0
+    state = torch.load(run / CHECKPOINT, weights_only=False)
+    assert state["counters"]["env_steps"] == 200 and state["counters"]["updates"] > 0
 
     assert train(run, *overrides).returncode == 0
     pd.testing.assert_frame_equal(_eval_without_wall(run), _eval_without_wall(tmp_path / "whole"))
@@ -282,17 +306,13 @@ def test_interrupted_run_is_recorded_and_resumes(tmp_path):
     run = tmp_path / "run"
     overrides = ["algo=qlearning", "budget=smoke", "budget.total_steps=200000",
                  "budget.eval_every=1000"]
-    command = [sys.executable, "-m", "bench.train", *overrides, "progress=false",
-               f"hydra.run.dir={run}"]
-    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = ForkedCli("bench.train", *overrides, "progress=false", f"hydra.run.dir={run}")
     deadline = time.time() + 300
     while time.time() < deadline and not (run / "eval.csv").exists():
         time.sleep(0.05)
     time.sleep(1.0)
     process.send_signal(signal.SIGTERM)
-    process.communicate(timeout=120)
-    assert process.returncode == 128 + signal.SIGTERM   # checkpointed, but not a success
+    assert process.wait(timeout=120).returncode == 128 + signal.SIGTERM   # checkpointed, not done
     summary = json.loads((run / "summary.json").read_text())
     assert summary["status"] == "interrupted" and summary["signal"] == "SIGTERM"
     assert 0 < summary["env_steps"] < 200000
@@ -303,9 +323,7 @@ def test_one_process_per_run_folder_and_a_killed_holder_does_not_block_its_resum
     run = tmp_path / "run"
     overrides = ["algo=qlearning", "budget=smoke", "budget.total_steps=200000",
                  "budget.eval_every=1000", "progress=false", f"hydra.run.dir={run}"]
-    first = subprocess.Popen([sys.executable, "-m", "bench.train", *overrides], cwd=ROOT,
-                             env={**os.environ, "PYTHONPATH": str(ROOT)},
-                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    first = ForkedCli("bench.train", *overrides)
     deadline = time.time() + 300
     while time.time() < deadline and not (run / "eval.csv").exists():
         time.sleep(0.05)
@@ -318,16 +336,14 @@ def test_one_process_per_run_folder_and_a_killed_holder_does_not_block_its_resum
     first.wait()
     # the kernel freed the dead holder's lock: the same command resumes the run (stopped here
     # by SIGTERM once it is under way: interrupted, not refused)
-    resumed = subprocess.Popen([sys.executable, "-m", "bench.train", *overrides], cwd=ROOT,
-                               env={**os.environ, "PYTHONPATH": str(ROOT)},
-                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    resumed = ForkedCli("bench.train", *overrides)
     lock = run / ".lock"
     while time.time() < deadline and lock.read_text().strip() != str(resumed.pid):
         time.sleep(0.05)
     time.sleep(1.0)
     resumed.send_signal(signal.SIGTERM)
-    _, err = resumed.communicate(timeout=120)
-    assert resumed.returncode == 128 + signal.SIGTERM, err[-2000:]
+    result = resumed.wait(timeout=120)
+    assert result.returncode == 128 + signal.SIGTERM, result.stderr[-2000:]
     assert json.loads((run / "summary.json").read_text())["status"] == "interrupted"
 
 
