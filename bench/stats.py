@@ -84,10 +84,10 @@ def verdict(goal: str, paper: float | None, ci: tuple[float, float] | None, n: i
     differ (declared); `not_run`: no run has the value; `no_reference`: no paper value."""
     if paper is None:
         return "no_reference"
+    if n == 0 or ci is None:   # before the protocol: a row nothing has run yet says so
+        return "not_run"
     if not comparable:
         return "not_comparable"
-    if n == 0 or ci is None:
-        return "not_run"
     if n < MIN_SEEDS:
         return "indicative"
     low, high = ci

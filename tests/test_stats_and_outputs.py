@@ -70,6 +70,8 @@ def test_verdicts():
     assert verdict("max", 0.9, (0.9, 0.9), n=2) == "indicative"
     assert verdict("max", 0.9, None, n=0) == "not_run"
     assert verdict("max", 0.9, (0.9, 0.9), n=5, comparable=False) == "not_comparable"
+    # a declared mismatch that no run has a value for yet (runs interrupted or never run)
+    assert verdict("max", 0.9, None, n=0, comparable=False) == "not_run"
     # an interval reference: overlap reproduces, clear of it on one side does not
     assert verdict("max", 10.0, (7.0, 8.5), n=3, paper_interval=(8.0, 12.0)) == "reproduced"
     assert verdict("max", 10.0, (12.5, 13.0), n=3, paper_interval=(8.0, 12.0)) == "better"
@@ -240,8 +242,8 @@ def test_training_rows_average_the_last_tenth_and_tables_split_by_paper_table(tm
     spec = {"task": "kelo/whole_body", "algo": "hrl_pretrained", "metric": "high_return",
             "from": "train"}
     assert sorted(table_row_values(runs, spec)) == [15.0, 16.0]
-    assert reproduce.main(["experiment=wbm_tab8_9", "--no-run", "--root", str(tmp_path),
-                           "--plots", str(tmp_path / "plots")]) == 0
+    assert reproduce.main(["experiment=wbm_tab8_9", "--no-run", "--tables-only",   # tables alone
+                           "--root", str(tmp_path), "--plots", str(tmp_path / "plots")]) == 0
     tables = tmp_path / "tables"
     whole, viii, ix = (pd.read_csv(tables / f"{name}.csv")
                        for name in ("wbm_tab8_9", "wbm_tab8", "wbm_tab9"))

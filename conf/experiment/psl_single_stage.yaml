@@ -40,6 +40,14 @@ sweeps:
   # falls 4x as fast; an update is ~10 ms beside a PSL step's ~80 ms of rendering)
   - {task.method: psl, task.obs: local_state, algo: sac, algo.critic_layer_norm: "True",
      algo.updates_per_step: 4, task: robosuite/lift}
+  # ... and the temperature from 0.01 with LayerNorm critics and the last stage run to its
+  # horizon: ended at the lift, no transition starts from a lifted state, so the critic only
+  # ever extrapolates Q there
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     algo.critic_layer_norm: "True", psl.end_at_last_stage: "False", task: robosuite/lift}
+  # ... and the same on OS-Lift, the other lift
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     algo.critic_layer_norm: "True", psl.end_at_last_stage: "False", task: obstructed/lift}
   - {algo: sac}
 
 table:
@@ -230,3 +238,15 @@ table:
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/lift, algo: sac, variant: "algo.critic_layer_norm=True,algo.updates_per_step=4,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, LayerNorm critics, 4 updates a step)", metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01, LayerNorm critics, the last stage run to its horizon) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, reach: converged, x: episodes}
+  - {task: obstructed/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01, LayerNorm critics, the last stage run to its horizon) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: obstructed/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, reach: converged, x: episodes}
