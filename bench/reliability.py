@@ -242,12 +242,18 @@ KILL_RUNS = {
 CLOCK_COLUMNS = {"eval.csv": ["wall_s"], "train.csv": ["fps"]}
 
 
+def with_values(overrides: list[str], values: dict) -> list[str]:
+    """`overrides` with the values of the keys in `values` replaced (a KILL_RUNS entry resized:
+    here 4x longer, in the test suite shorter)."""
+    return [f"{key}={values[key]}" if (key := o.split("=")[0]) in values else o for o in overrides]
+
+
 def _command(algo: str, run: Path, longer: int) -> list[str]:
     """The kill run's command, `longer` times its length (and its evaluation interval), so
     that learning outlasts the interpreter's start by a margin a random kill can land in."""
-    overrides = [f"{o.split('=')[0]}={int(o.split('=')[1]) * longer}"
-                 if o.startswith(("budget.total_steps=", "budget.eval_every=")) else o
-                 for o in KILL_RUNS[algo]]
+    lengths = {key: int(value) * longer for key, value in (o.split("=") for o in KILL_RUNS[algo])
+               if key in ("budget.total_steps", "budget.eval_every")}
+    overrides = with_values(KILL_RUNS[algo], lengths)
     return [sys.executable, "-m", "bench.train", *overrides, "budget=smoke",
             "progress=false", f"hydra.run.dir={run}"]
 

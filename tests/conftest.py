@@ -137,6 +137,15 @@ class ForkedCli(Forked):
         return subprocess.CompletedProcess(self.args, self.returncode, *outputs)
 
 
+def saved_after_evaluations(run: Path, evaluations: int) -> bool:
+    """`evaluations` evaluations after step 0 are in the run's eval.csv and the checkpoint
+    written after the last of them is on disk: a kill now resumes from that checkpoint."""
+    from bench.record import CHECKPOINT
+    eval_csv, saved = run / "eval.csv", run / CHECKPOINT
+    return eval_csv.exists() and len(eval_csv.read_text().splitlines()) >= evaluations + 2 \
+        and saved.stat().st_mtime_ns > eval_csv.stat().st_mtime_ns
+
+
 def in_fork(function, *args, timeout=600):
     """`function(*args)` run in a fork of this process, which frees whatever it leaves (envs,
     renderers); its return value comes back pickled, its exception as a failure of the test."""

@@ -10,8 +10,7 @@ import pytest
 from torchrl.envs.utils import check_env_specs
 
 import tasks
-from bench.record import CHECKPOINT
-from tests.conftest import ForkedCli, compose_cfg, run_cli
+from tests.conftest import ForkedCli, compose_cfg, run_cli, saved_after_evaluations
 from tests.test_dmc import resume_replays
 
 
@@ -67,10 +66,7 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path):
     process = ForkedCli("bench.train", *overrides, f"hydra.run.dir={killed}")
     deadline = time.time() + 300
     while time.time() < deadline and process.poll() is None:
-        eval_csv, saved = killed / "eval.csv", killed / CHECKPOINT
-        # the evaluation at step 250 written, and the checkpoint after it: resume from there
-        if eval_csv.exists() and len(eval_csv.read_text().splitlines()) >= 3 \
-                and saved.stat().st_mtime_ns > eval_csv.stat().st_mtime_ns:
+        if saved_after_evaluations(killed, 1):   # the one at step 250: resume from there
             process.send_signal(signal.SIGKILL)  # no chance to save anything on the way out
             break
         time.sleep(0.05)

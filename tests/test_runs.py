@@ -14,8 +14,8 @@ import algos
 from bench import plots, pretrained, runner
 from bench.config import options, task_specs, validate
 from bench.record import CHECKPOINT, EVAL_COLUMNS
-from bench.reliability import KILL_RUNS
-from tests.conftest import ForkedCli, compose_cfg, in_fork, run_cli
+from bench.reliability import KILL_RUNS, with_values
+from tests.conftest import ForkedCli, compose_cfg, in_fork, run_cli, saved_after_evaluations
 
 
 @functools.cache
@@ -191,22 +191,17 @@ def test_same_seed_same_eval_csv(tmp_path, algo):
         algo == "qlearning"  # an untrained greedy table can score identically across seeds
 
 
-def _with(overrides: list[str], values: dict) -> list[str]:
-    """`overrides` with the values of the keys in `values` replaced."""
-    return [f"{key}={values[key]}" if (key := o.split("=")[0]) in values else o for o in overrides]
-
-
 RESUMABLE = {
     # What bench.reliability kills at random times, at half its length: each kill (after the
     # second evaluation) still lands with learning under way, and half the steps are half the
     # test (bench.reliability runs them 4x longer: a kill anywhere in learning).
-    "dqn": _with(KILL_RUNS["dqn"], {"budget.total_steps": 600, "budget.eval_every": 150}),
-    "sac": _with(KILL_RUNS["sac"], {"budget.total_steps": 400, "budget.eval_every": 100,
+    "dqn": with_values(KILL_RUNS["dqn"], {"budget.total_steps": 600, "budget.eval_every": 150}),
+    "sac": with_values(KILL_RUNS["sac"], {"budget.total_steps": 400, "budget.eval_every": 100,
                                     "algo.learning_starts": 128}),
-    "ppo": _with(KILL_RUNS["ppo"], {"budget.total_steps": 600, "budget.eval_every": 150,
+    "ppo": with_values(KILL_RUNS["ppo"], {"budget.total_steps": 600, "budget.eval_every": 150,
                                     "algo.frames_per_batch": 75}),
     # DrQ-v2's replay samples completed episodes only: 50-step ones, learning from the second
-    "drqv2": [*_with(KILL_RUNS["drqv2"], {"budget.total_steps": 200, "budget.eval_every": 50,
+    "drqv2": [*with_values(KILL_RUNS["drqv2"], {"budget.total_steps": 200, "budget.eval_every": 50,
                                           "algo.num_seed_frames": 120,
                                           "algo.num_expl_steps": 20}),
               "task.max_episode_steps=50"],
@@ -235,10 +230,7 @@ def test_killed_run_resumes_to_the_same_eval_csv(tmp_path, algo):
     process = ForkedCli("bench.train", *overrides, "progress=false", f"hydra.run.dir={killed}")
     deadline = time.time() + 300
     while time.time() < deadline and process.poll() is None:
-        eval_csv, saved = killed / "eval.csv", killed / CHECKPOINT
-        # the second evaluation after step 0 written, and the checkpoint after it
-        if eval_csv.exists() and len(eval_csv.read_text().splitlines()) >= 4 \
-                and saved.stat().st_mtime_ns > eval_csv.stat().st_mtime_ns:
+        if saved_after_evaluations(killed, 2):   # the second after step 0
             process.send_signal(signal.SIGKILL)  # no chance to save anything on the way out
             break
         time.sleep(0.05)
