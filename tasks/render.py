@@ -11,10 +11,14 @@ either profile (though not the same pixels: train and evaluate under one profile
 from __future__ import annotations
 
 import atexit
+import contextlib
 import functools
+import hashlib
 import os
+from typing import ClassVar
 
 import mujoco
+import mujoco.gl_context
 import numpy as np
 
 PROFILES = ("default", "fast")
@@ -24,11 +28,12 @@ class RenderError(RuntimeError):
     """The offscreen renderer could not open: one line, with the cause and what to try."""
 
 
-def open_renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
-    """A mujoco.Renderer, or a RenderError naming the GL backend and what to try: an offscreen
-    context that fails to open otherwise surfaces as an AttributeError from its destructor."""
+@contextlib.contextmanager
+def _gl_errors():
+    """A GL backend's failure to open as a RenderError: an offscreen context that fails to open
+    otherwise surfaces as an AttributeError from its destructor."""
     try:
-        return mujoco.Renderer(model, size, size)
+        yield
     except Exception as error:  # noqa: BLE001 - GL backends fail in backend-specific ways
         backend = os.environ.get("MUJOCO_GL", "unset")
         cause = str(error).splitlines()[0] if str(error) else type(error).__name__
@@ -37,6 +42,73 @@ def open_renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
             "MUJOCO_GL=egl (an EGL driver: a GPU's, or Mesa's llvmpipe), MUJOCO_GL=osmesa "
             "(software), or fewer parallel jobs if memory is short; rerun the same command to "
             "resume from the last checkpoint") from None
+
+
+def open_renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
+    """A mujoco.Renderer, or a RenderError naming the GL backend and what to try."""
+    with _gl_errors():
+        return mujoco.Renderer(model, size, size)
+
+
+def _render_assets(model: mujoco.MjModel) -> str:
+    """A digest of what a model puts into a GL context (mjr_makeContext): its meshes, textures,
+    height fields, skins and flexes, and the visual and statistic settings the context copies
+    (offscreen buffer, shadow map, fog, clip planes). Models equal in these draw the same
+    through one context, whatever their bodies, sites or materials do (those reach the GL
+    through the scene, made from each model by mjv_updateScene at every image)."""
+    digest = hashlib.blake2b(digest_size=16)
+
+    def add(name, value):
+        digest.update(name.encode())
+        digest.update(np.ascontiguousarray(value).tobytes())
+
+    for name in dir(model):
+        if name.startswith(("tex_", "mesh_", "hfield_", "skin_", "flex_")):
+            add(name, getattr(model, name))
+    for group in ("global_", "quality", "headlight", "map", "scale", "rgba"):
+        settings = getattr(model.vis, group)
+        for name in dir(settings):
+            if not name.startswith("_"):
+                add(f"vis.{group}.{name}", getattr(settings, name))
+    add("stat.extent", model.stat.extent)   # the clip planes', shadow's and fog's scale
+    return digest.hexdigest()
+
+
+class _Context:
+    """A GL context and the MjrContext holding a model's meshes and textures in it, shared by
+    every image of this process from models with the same render assets: a run's training and
+    evaluation envs, and a camera set's RGB, depth and segmentation. Uploading the assets is
+    most of a renderer's opening under llvmpipe (0.7 s for Kitchen's 31 MB of textures, more
+    than the frames of a short evaluation); mujoco.Renderer makes a context of its own each time,
+    so the drawing below is its, over a context it is given. A fork opens its own (a context is
+    not carried across processes)."""
+
+    open: ClassVar[dict[tuple, _Context]] = {}   # (pid, size, assets) -> context
+
+    def __init__(self, key, model: mujoco.MjModel, size: int):
+        self.key, self.users = key, 0
+        with _gl_errors():
+            self.gl = mujoco.gl_context.GLContext(size, size)
+            self.gl.make_current()
+            self.mjr = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150.value)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self.mjr)
+        self.mjr.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
+
+    @classmethod
+    def acquire(cls, model: mujoco.MjModel, size: int) -> _Context:
+        key = (os.getpid(), size, _render_assets(model))
+        if key not in cls.open:
+            cls.open[key] = cls(key, model, size)
+        context = cls.open[key]
+        context.users += 1
+        return context
+
+    def release(self) -> None:
+        self.users -= 1
+        if self.users == 0:
+            del self.open[self.key]
+            self.mjr.free()
+            self.gl.free()
 
 
 @functools.cache   # once per process; a failed probe raises, is not cached, and is tried again
@@ -74,11 +146,11 @@ def render_flag_overrides(profile: str) -> dict:
 
 class Cameras:
     """RGB (and optionally metric depth and per-body instance segmentation) from a model's named
-    cameras, through one `mujoco.Renderer` per channel, with each camera's intrinsics and pose
-    for projecting depth to a point cloud. Images come upright (MuJoCo's Python renderer flips
-    OpenGL's bottom-up rows). A channel's renderer opens at its first image: an env built only
-    to read its specs (a run's check) opens none, and PSL's Sequencing, which reads depth and
-    segmentation from one pass, never opens the other two.
+    cameras, with each camera's intrinsics and pose for projecting depth to a point cloud. Images
+    come upright (as mujoco.Renderer gives them: OpenGL's rows are bottom-up), drawn as
+    mujoco.Renderer draws them, through a GL context shared with the other cameras of models with
+    the same assets (`_Context`). The context opens at the first image: an env built only to
+    read its specs (a run's check) opens none.
 
     Under `fast`, a camera mounted on a robot (a wrist camera) does not draw the visual meshes of
     the links it sits on: they are behind it. On robosuite's Panda these are 160k of the scene's
@@ -97,11 +169,15 @@ class Cameras:
                     for name in names}
         self.channels = {"rgb", *(["depth"] if depth else []),
                          *(["segmentation"] if segmentation else [])}
-        self._renderers: dict[str, mujoco.Renderer] = {}
+        self._context: _Context | None = None
+        self._scene: mujoco.MjvScene | None = None
+        self._rect = mujoco.MjrRect(0, 0, size, size)
+        self._cameras = {}
+        for name, cam in self.ids.items():
+            self._cameras[name] = mujoco.MjvCamera()
+            self._cameras[name].type = mujoco.mjtCamera.mjCAMERA_FIXED
+            self._cameras[name].fixedcamid = cam
         check_gl()
-        # The exit hook frees the GL contexts while EGL is still loaded, and holds this object
-        # alive until close(): renderers freed by the garbage collector have hung a run.
-        atexit.register(self.close)
         # Sites are markers, not matter: RGB draws them (Meta-World's goal markers are policy
         # input), depth and segmentation do not (a depth sensor sees none; drawn, robosuite's
         # grip-site cylinder stood in a depth cloud as an obstacle under the hand).
@@ -112,21 +188,6 @@ class Cameras:
         if profile == "fast":
             self._hide_own_links(model)
         self.geom_body = np.append(model.geom_bodyid, -1)   # segmentation id -1 (no geom) stays -1
-
-    def _renderer(self, channel: str) -> mujoco.Renderer:
-        if channel not in self._renderers:
-            if channel not in self.channels:
-                raise ValueError(f"these cameras were built without {channel}")
-            renderer = open_renderer(self.model, self.size)
-            if channel == "depth":
-                renderer.enable_depth_rendering()
-            elif channel == "segmentation":
-                renderer.enable_segmentation_rendering()
-            if not self._renderers:   # the hook once, also when drawing again after close()
-                atexit.unregister(self.close)
-                atexit.register(self.close)
-            self._renderers[channel] = renderer
-        return self._renderers[channel]
 
     HIDDEN_GROUP = 5   # a geom group no suite uses; cameras other than the hiding one show it
 
@@ -147,65 +208,85 @@ class Cameras:
             for name, option in options.items():
                 option.geomgroup[self.HIDDEN_GROUP] = int(model.cam_bodyid[self.ids[name]] == 0)
 
-    def _draw(self, renderer, name, matter: bool = False):
-        options = (self._matter_options if matter else self._options)[name]
-        renderer.update_scene(self.data, camera=self.ids[name], scene_option=options)
+    def _draw(self, name: str, channel: str, colours=None, depth=None):
+        """One image of camera `name` into `colours` (uint8, HxWx3) and/or `depth` (float32,
+        HxW, window depth), bottom row first. RGB draws as mujoco.Renderer does; depth and
+        segmentation draw flat segment colours (its depth and segmentation modes), from which
+        one pass gives both."""
+        if channel not in self.channels:
+            raise ValueError(f"these cameras were built without {channel}")
+        if self._context is None:
+            self._context = _Context.acquire(self.model, self.size)
+            # mujoco.Renderer's scene; the exit hook frees the context while EGL is still loaded,
+            # and holds this object alive until close(): renderers freed by the garbage
+            # collector have hung a run
+            self._scene = mujoco.MjvScene(self.model, maxgeom=10000)
+            atexit.register(self.close)
+        matter = channel != "rgb"
+        mujoco.mjv_updateScene(self.model, self.data,
+                               (self._matter_options if matter else self._options)[name], None,
+                               self._cameras[name], mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        flags = self._scene.flags
         if self.profile == "fast":
             for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
                          mujoco.mjtRndFlag.mjRND_FOG, mujoco.mjtRndFlag.mjRND_HAZE):
-                renderer.scene.flags[flag] = 0
-        return renderer.render()
+                flags[flag] = 0
+        flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = matter
+        self._context.gl.make_current()
+        mujoco.mjr_render(self._rect, self._scene, self._context.mjr)
+        mujoco.mjr_readPixels(colours, depth, self._rect, self._context.mjr)
 
     def rgb(self, name) -> np.ndarray:
         """uint8 (3, size, size)."""
-        return np.ascontiguousarray(self._draw(self._renderer("rgb"), name).transpose(2, 0, 1))
+        colours = np.empty((self.size, self.size, 3), np.uint8)
+        self._draw(name, "rgb", colours=colours)
+        return np.ascontiguousarray(np.flipud(colours).transpose(2, 0, 1))
 
     def depth(self, name) -> np.ndarray:
         """float32 (1, size, size): distance along the optical axis, in metres."""
-        return self._draw(self._renderer("depth"), name, matter=True)[None].astype(np.float32)
+        depth = np.empty((self.size, self.size), np.float32)
+        self._draw(name, "depth", depth=depth)
+        return np.flipud(self._metres(depth))[None].copy()
 
     def segmentation(self, name) -> np.ndarray:
         """int64 (1, size, size): the id of the body whose geom covers the pixel (-1: none)."""
-        geom = self._draw(self._renderer("segmentation"), name, matter=True)
-        ids = np.where(geom[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, geom[..., 0], -1)
-        return self.geom_body[ids][None].astype(np.int64)
+        colours = np.empty((self.size, self.size, 3), np.uint8)
+        self._draw(name, "segmentation", colours=colours)
+        return np.flipud(self.geom_body[self._geoms(colours)])[None].astype(np.int64).copy()
 
     def depth_and_segmentation(self, name, per: str = "body") -> tuple[np.ndarray, np.ndarray]:
-        """`depth(name)` and `segmentation(name)` from one pass: MuJoCo's depth pass already draws
-        flat segment colours, so one render and one read give both. `per="geom"` gives geom ids
+        """`depth(name)` and `segmentation(name)` from one pass. `per="geom"` gives geom ids
         instead of body ids (parts of a body: a door's handle)."""
-        renderer = self._renderer("depth")
-        renderer.update_scene(self.data, camera=self.ids[name],
-                              scene_option=self._matter_options[name])
-        scene, context = renderer.scene, renderer._mjr_context
-        scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = True
-        scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True
-        renderer._gl_context.make_current()
-        rect = mujoco.MjrRect(0, 0, self.size, self.size)
         colours = np.empty((self.size, self.size, 3), np.uint8)
         depth = np.empty((self.size, self.size), np.float32)
-        mujoco.mjr_render(rect, scene, context)
-        mujoco.mjr_readPixels(colours, depth, rect, context)
-        # Window depth (reversed z) to metres, as mujoco.Renderer does it.
+        self._draw(name, "depth", colours=colours, depth=depth)
+        ids = self._geoms(colours)
+        if per == "body":
+            ids = self.geom_body[ids]
+        return (np.flipud(self._metres(depth))[None].copy(),
+                np.flipud(ids)[None].astype(np.int64).copy())
+
+    def _metres(self, depth: np.ndarray) -> np.ndarray:
+        """Window depth (reversed z) to metres, as mujoco.Renderer does it."""
         extent = self.model.stat.extent
         near = np.float32(self.model.vis.map.znear * extent)
         far = np.float32(self.model.vis.map.zfar * extent)
         c = np.float32(-0.5) * (-(far + near) / (far - near)) - np.float32(0.5)
         d = np.float32(-0.5) * (-(np.float32(2) * far * near) / (far - near))
-        metres = (d / (depth.astype(np.float64) + c)).astype(np.float32)
-        # Segment colour = index + 1 of the scene geom; the scene's geoms say which model geom.
+        return (d / (depth.astype(np.float64) + c)).astype(np.float32)
+
+    def _geoms(self, colours: np.ndarray) -> np.ndarray:
+        """The model geom of each pixel of a segment-colour image (-1: none): colour = the scene
+        geom's segment id + 1, and the scene's geoms say which model geom each is."""
         colours = colours.astype(np.int64)
         segment = colours[..., 0] | colours[..., 1] << 8 | colours[..., 2] << 16
-        n = scene.ngeom
+        n = self._scene.ngeom
         geom_of_segment = np.full(n + 1, -1, np.int64)
         for index in range(n):
-            geom = scene.geoms[index]
+            geom = self._scene.geoms[index]
             if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
                 geom_of_segment[geom.segid + 1] = geom.objid
-        ids = geom_of_segment[np.minimum(segment, n)]
-        if per == "body":
-            ids = self.geom_body[ids]
-        return np.flipud(metres)[None].copy(), np.flipud(ids)[None].astype(np.int64).copy()
+        return geom_of_segment[np.minimum(segment, n)]
 
     def intrinsics(self, name) -> np.ndarray:
         """3x3 pinhole matrix K of the square image (MuJoCo's fovy is vertical)."""
@@ -224,9 +305,9 @@ class Cameras:
         return pose
 
     def close(self) -> None:
-        for renderer in self._renderers.values():
-            renderer.close()
-        self._renderers.clear()
+        if self._context is not None:
+            self._context.release()
+        self._context = self._scene = None
         atexit.unregister(self.close)   # the exit hook holds this object (and its model) alive
 
 

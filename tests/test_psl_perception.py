@@ -210,21 +210,46 @@ def test_red_cube_position_from_two_calibrated_views(seed):
     assert min(np.linalg.norm(scene - f, axis=1).min() for f in fingers) > 0.02   # the robot is out
 
 
-def test_cameras_open_a_channels_renderer_at_its_first_image_and_only_for_channels_built():
+def test_cameras_open_a_context_at_their_first_image_share_it_and_draw_as_mujocos_renderer():
+    """A camera set opens no GL context until its first image (an env built to read its specs
+    renders nothing); sets over models with the same assets (a run's training and evaluation
+    envs) share one, which the last to close frees; and the images are mujoco.Renderer's to the
+    bit: RGB, and depth in metres."""
     import mujoco
 
-    from tasks.render import Cameras
-    model = mujoco.MjModel.from_xml_string(
-        "<mujoco><worldbody><camera name='c' pos='0 0 1'/><geom size='.1'/></worldbody></mujoco>")
-    data = mujoco.MjData(model)
-    mujoco.mj_forward(model, data)
-    cameras = Cameras(model, data, ["c"], 16, "fast", depth=True)
-    assert cameras._renderers == {}   # an env built to read its specs renders nothing
-    depth, segmentation = cameras.depth_and_segmentation("c")
-    assert set(cameras._renderers) == {"depth"}   # Sequencing's one pass: one renderer
-    assert abs(depth.min() - 0.9) < 0.01 and segmentation[0, 8, 8] == 0   # the sphere, 0.9 m off
-    assert cameras.rgb("c").shape == (3, 16, 16) and set(cameras._renderers) == {"depth", "rgb"}
+    from tasks.render import Cameras, _Context
+    xml = """<mujoco><asset><texture name='grid' type='2d' builtin='checker' width='64'
+        height='64' rgb1='.1 .2 .3' rgb2='.8 .6 .4'/><material name='grid' texture='grid'
+        texrepeat='4 4'/></asset><worldbody><light pos='0 0 2'/><camera name='c' pos='0 0 1'/>
+        <geom type='plane' size='1 1 .1' material='grid'/><geom size='.1' pos='.05 0 .2'/>
+        <site name='marker' pos='-.2 0 .1' size='.05'/></worldbody></mujoco>"""
+    models = [mujoco.MjModel.from_xml_string(xml) for _ in range(2)]
+    models[1].site_pos[0] = (0.2, 0.1, 0.1)   # not an asset: drawn from each model's own scene
+    datas = [mujoco.MjData(m) for m in models]
+    for m, d in zip(models, datas):
+        mujoco.mj_forward(m, d)
+    before = len(_Context.open)
+    first, second = (Cameras(m, d, ["c"], 32, "fast", depth=True) for m, d in zip(models, datas))
+    assert first._context is None and len(_Context.open) == before
+    depth, segmentation = first.depth_and_segmentation("c")
+    assert len(_Context.open) == before + 1
+    assert second.rgb("c").shape == (3, 32, 32) and second._context is first._context
+    assert abs(depth[0, 16, 16] - 0.7) < 0.01    # the sphere's top, 0.7 m below the camera
+    assert segmentation[0, 16, 16] == 0 and segmentation[0, 0, 0] == 0   # sphere and plane: world
+    for cameras, m, d in ((first, models[0], datas[0]), (second, models[1], datas[1])):
+        with mujoco.Renderer(m, 32, 32) as renderer:
+            renderer.update_scene(d, camera="c", scene_option=cameras._options["c"])
+            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                         mujoco.mjtRndFlag.mjRND_FOG, mujoco.mjtRndFlag.mjRND_HAZE):
+                renderer.scene.flags[flag] = 0
+            assert np.array_equal(cameras.rgb("c"), renderer.render().transpose(2, 0, 1))
+            renderer.update_scene(d, camera="c", scene_option=cameras._matter_options["c"])
+            renderer.enable_depth_rendering()
+            assert np.array_equal(cameras.depth("c")[0], renderer.render())
+    assert not np.array_equal(first.rgb("c"), second.rgb("c"))   # each its own marker
     with pytest.raises(ValueError, match="without segmentation"):
-        cameras.segmentation("c")
-    cameras.close()
-    assert cameras._renderers == {}
+        first.segmentation("c")
+    first.close()
+    assert len(_Context.open) == before + 1 and second.rgb("c").any()
+    second.close()
+    assert len(_Context.open) == before

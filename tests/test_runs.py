@@ -45,6 +45,8 @@ TASK_CONFIGS = [t for t in options("task") if not t.endswith("/base")]
 # steps each, the evaluations still play all 4 goals) and the manipulation suites'
 # (renderer-bound, 40-55 ms an image) at 3 steps, over 6 training steps.
 SHORT_EPISODES = {"kelo": "task.max_episode_steps=100 task.eval_max_episode_steps=50",
+                  # UR10's reach and pick-and-place evaluations: 3 episodes of <= 50 steps; one
+                  "ur10": "budget.eval_episodes=1",
                   # DMC's and gym's episodes run 500 and 1000 steps, and each evaluation plays one
                   **{family: "task.max_episode_steps=100" for family in ("dmc", "gym")},
                   **{family: "task.horizon=3 budget.total_steps=6 budget.eval_every=6"
