@@ -172,11 +172,14 @@ class Cameras:
         self._context: _Context | None = None
         self._scene: mujoco.MjvScene | None = None
         self._rect = mujoco.MjrRect(0, 0, size, size)
-        self._cameras = {}
-        for name, cam in self.ids.items():
-            self._cameras[name] = mujoco.MjvCamera()
-            self._cameras[name].type = mujoco.mjtCamera.mjCAMERA_FIXED
-            self._cameras[name].fixedcamid = cam
+        self._cameras = {name: mujoco.MjvCamera() for name in names}
+        for name, camera in self._cameras.items():
+            camera.fixedcamid = self.ids[name]
+            if camera.fixedcamid >= 0:
+                camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+            else:   # a name the model lacks: the free camera, as mujoco.Renderer draws id -1
+                camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+                mujoco.mjv_defaultFreeCamera(model, camera)
         check_gl()
         # Sites are markers, not matter: RGB draws them (Meta-World's goal markers are policy
         # input), depth and segmentation do not (a depth sensor sees none; drawn, robosuite's

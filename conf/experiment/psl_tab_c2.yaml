@@ -46,6 +46,10 @@ sweeps:
   # ... and on assembly for 60k learner actions (~80 min on one core here)
   - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
      budget.total_steps: 60000, task: metaworld/assembly}
+  # ... and on hammer with RS-Lift's best learner setting (psl_single_stage): SAC's temperature
+  # from 0.01 and LayerNorm critics
+  - {task.method: psl, task.obs: local_state, algo: sac, psl.control_steps: 2, psl.stage_horizon: 50,
+     algo.alpha_init: 0.01, algo.critic_layer_norm: "True", task: metaworld/hammer}
   - {algo: saycan, task.method: psl, task.obs: local_state, plan.prompt: skills,
      psl.stage_horizon: 50, budget.total_steps: 1, budget.eval_every: 1, budget.eval_episodes: 50}
   - {algo: sac}
@@ -105,6 +109,10 @@ table:
      label: "PSL (SAC, local state, official MW episode, 60k)", metric: success_rate, comparable: false,
      note: "SAC on local state at 60k learner actions of 2 control steps, 50 per stage (the official code's Meta-World episode); the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Assembly, metric: success_rate}}
+  - {task: metaworld/hammer, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, alpha from 0.01, LayerNorm critics)", metric: success_rate, comparable: false,
+     note: "as the official-episode row, SAC's temperature from 0.01 and LayerNorm critics; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2, method: PSL, task: MW-Hammer, metric: success_rate}}
   # E2E at the same budget, from state (the paper's E2E is DrQ-v2 from the fixed camera)
   - {task: metaworld/bin_picking, algo: sac, label: "E2E (SAC, state)", metric: success_rate, comparable: false,
      note: "SAC on state at 20k steps; the paper: DrQ-v2 on the fixed camera",
@@ -220,3 +228,9 @@ table:
      label: "PSL (SAC, local state, official MW episode, fixed length)", metric: stage_1_done, in_table: C.3}
   - {task: metaworld/assembly, algo: sac, variant: "algo.reward_scale=0.1,psl.control_steps=2,psl.end_at_last_stage=False,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, official MW episode, fixed length, rewards x0.1)", metric: stage_1_done, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: episodes, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: env_steps, in_table: C.3}
+  - {task: metaworld/hammer, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.control_steps=2,psl.stage_horizon=50,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, official MW episode, alpha from 0.01, LayerNorm critics)", metric: stage_1_done, in_table: C.3}
