@@ -48,9 +48,12 @@ sweeps:
   # ... and the same on OS-Lift, the other lift
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
      algo.critic_layer_norm: "True", psl.end_at_last_stage: "False", task: obstructed/lift}
-  # ... and on OS-Push (dense reward: the pushed cube earns it at every step it stays pushed)
+  # ... and on OS-Push and RS-Door (dense rewards; a pushed cube and an open door earn the
+  # success reward at every step they stay so)
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
      algo.critic_layer_norm: "True", psl.end_at_last_stage: "False", task: obstructed/push}
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     algo.critic_layer_norm: "True", psl.end_at_last_stage: "False", task: robosuite/door}
   - {algo: sac}
 
 table:
@@ -258,4 +261,10 @@ table:
      note: "SAC (temperature from 0.01, LayerNorm critics, the last stage run to its horizon) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: obstructed/push, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, reach: converged, x: episodes}
+  - {task: robosuite/door, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01, LayerNorm critics, the last stage run to its horizon) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: robosuite/door, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,psl.end_at_last_stage=False,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics, last stage to its horizon)", metric: success_rate, reach: converged, x: episodes}
