@@ -79,9 +79,9 @@ class _Context:
     every image of this process from models with the same render assets: a run's training and
     evaluation envs, and a camera set's RGB, depth and segmentation. Uploading the assets is
     most of a renderer's opening under llvmpipe (0.7 s for Kitchen's 31 MB of textures, more
-    than the frames of a short evaluation); mujoco.Renderer makes a context of its own each time,
-    so the drawing below is its, over a context it is given. A fork opens its own (a context is
-    not carried across processes)."""
+    than the frames of a short evaluation). mujoco.Renderer always opens a context of its own, so
+    `Cameras` repeats its drawing over a shared one. A fork opens its own (the key holds the pid:
+    a context is not carried across processes)."""
 
     open: ClassVar[dict[tuple, _Context]] = {}   # (pid, size, assets) -> context
 
