@@ -124,6 +124,9 @@ def check_gl() -> None:
 # Scene flags `fast` turns off at render time (mjtRndFlag names, as dm_control's
 # render_flag_overrides takes them).
 FAST_RENDER_FLAGS = {"shadow": False, "reflection": False, "fog": False, "haze": False}
+# ... as the mjtRndFlag values a scene of our own turns off
+FAST_OFF_FLAGS = tuple(getattr(mujoco.mjtRndFlag, f"mjRND_{name.upper()}")
+                       for name in FAST_RENDER_FLAGS)
 
 
 def apply_to_model(model: mujoco.MjModel, profile: str, image_size: int | None = None) -> None:
@@ -231,8 +234,7 @@ class Cameras:
                                self._cameras[name], mujoco.mjtCatBit.mjCAT_ALL, self._scene)
         flags = self._scene.flags
         if self.profile == "fast":
-            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
-                         mujoco.mjtRndFlag.mjRND_FOG, mujoco.mjtRndFlag.mjRND_HAZE):
+            for flag in FAST_OFF_FLAGS:
                 flags[flag] = 0
         flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = matter
         self._context.gl.make_current()

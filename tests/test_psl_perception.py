@@ -217,7 +217,7 @@ def test_cameras_open_a_context_at_their_first_image_share_it_and_draw_as_mujoco
     bit: RGB, and depth in metres."""
     import mujoco
 
-    from tasks.render import Cameras, _Context
+    from tasks.render import FAST_OFF_FLAGS, Cameras, _Context
     xml = """<mujoco><asset><texture name='grid' type='2d' builtin='checker' width='64'
         height='64' rgb1='.1 .2 .3' rgb2='.8 .6 .4'/><material name='grid' texture='grid'
         texrepeat='4 4'/></asset><worldbody><light pos='0 0 2'/><camera name='c' pos='0 0 1'/>
@@ -239,8 +239,7 @@ def test_cameras_open_a_context_at_their_first_image_share_it_and_draw_as_mujoco
     for cameras, m, d in ((first, models[0], datas[0]), (second, models[1], datas[1])):
         with mujoco.Renderer(m, 32, 32) as renderer:
             renderer.update_scene(d, camera="c", scene_option=cameras._options["c"])
-            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
-                         mujoco.mjtRndFlag.mjRND_FOG, mujoco.mjtRndFlag.mjRND_HAZE):
+            for flag in FAST_OFF_FLAGS:
                 renderer.scene.flags[flag] = 0
             assert np.array_equal(cameras.rgb("c"), renderer.render().transpose(2, 0, 1))
             renderer.update_scene(d, camera="c", scene_option=cameras._matter_options["c"])

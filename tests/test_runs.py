@@ -199,13 +199,14 @@ RESUMABLE = {
     # test (bench.reliability runs them 4x longer: a kill anywhere in learning).
     "dqn": with_values(KILL_RUNS["dqn"], {"budget.total_steps": 600, "budget.eval_every": 150}),
     "sac": with_values(KILL_RUNS["sac"], {"budget.total_steps": 400, "budget.eval_every": 100,
-                                    "algo.learning_starts": 128}),
+                                          "algo.learning_starts": 128}),
     "ppo": with_values(KILL_RUNS["ppo"], {"budget.total_steps": 600, "budget.eval_every": 150,
-                                    "algo.frames_per_batch": 75}),
+                                          "algo.frames_per_batch": 75}),
     # DrQ-v2's replay samples completed episodes only: 50-step ones, learning from the second
-    "drqv2": [*with_values(KILL_RUNS["drqv2"], {"budget.total_steps": 200, "budget.eval_every": 50,
-                                          "algo.num_seed_frames": 120,
-                                          "algo.num_expl_steps": 20}),
+    "drqv2": [*with_values(KILL_RUNS["drqv2"], {"budget.total_steps": 200,
+                                                "budget.eval_every": 50,
+                                                "algo.num_seed_frames": 120,
+                                                "algo.num_expl_steps": 20}),
               "task.max_episode_steps=50"],
     # PSL: killed mid-stage (episodes are 25-50 learner steps), the stage index, its start pose
     # and the Sequencing state come back from the checkpoint
