@@ -18,6 +18,11 @@ schedules: all the algorithm's business, not the runner's.
 """
 from __future__ import annotations
 
+# torchrl's envs import mujoco, whose GL backend is fixed at that import: tasks sets the headless
+# default (MUJOCO_GL=egl) first, so `import algos` before `tasks` (as conftest does) renders.
+import tasks  # noqa: F401
+
+# isort: split
 import importlib
 import math
 from collections.abc import Mapping

@@ -123,7 +123,7 @@ RUN_RULES = {"progress": _BOOL}
 TASK_RULES = {"action_repeat": _COUNT, "frame_stack": _COUNT, "horizon": _COUNT,
               "max_episode_steps": _COUNT, "eval_max_episode_steps": _COUNT}
 PSL_RULES = {"stage_horizon": _COUNT, "control_steps": _COUNT, "rotation": _BOOL,
-             "end_at_last_stage": _BOOL,
+             "end_at_last_stage": _BOOL, "last_stage_until_success": _BOOL,
              "lift": _POSITIVE, "cage_margin": _POSITIVE, "cage_points": _COUNT,
              "place_radius": _POSITIVE, "place_height": _POSITIVE, "push_distance": _POSITIVE,
              "slide_distance": _POSITIVE, "turn_angle": _POSITIVE}

@@ -65,6 +65,8 @@ psl:
                      # code's OSC pose); false: position and gripper, the Sequencing's orientation held
   end_at_last_stage: true  # the episode ends when the last stage's check holds; false: the learner
                      # acts on in the last stage to its horizon (the official code's fixed-length episodes)
+  last_stage_until_success: false  # true: ... ends there once the task's own success holds, else
+                     # the stage runs on (robosuite's bins count an object once the hand has left it)
   # Stage termination from the estimated poses (§D.3.1); thresholds as the suites' own checks use them.
   lift: 0.02           # grasp: the object rose this much (m) since the stage began ...
   cage_margin: 0.01    # ... at least cage_points of its points lie within this (m) of the gripper's

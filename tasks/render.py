@@ -170,6 +170,12 @@ class Cameras:
         self.size, self.profile = size, profile
         self.ids = {name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name)
                     for name in names}
+        missing = [name for name, cam in self.ids.items() if cam < 0]
+        if missing:   # mujoco would draw the free camera, and `pose` would read another's
+            from tasks import TaskConfigError
+            valid = ", ".join(model.camera(i).name for i in range(model.ncam))
+            raise TaskConfigError(f"the scene has no camera {', '.join(map(repr, missing))}; "
+                                  f"valid: {valid}")
         self.channels = {"rgb", *(["depth"] if depth else []),
                          *(["segmentation"] if segmentation else [])}
         self._context: _Context | None = None
@@ -177,12 +183,7 @@ class Cameras:
         self._rect = mujoco.MjrRect(0, 0, size, size)
         self._cameras = {name: mujoco.MjvCamera() for name in names}
         for name, camera in self._cameras.items():
-            camera.fixedcamid = self.ids[name]
-            if camera.fixedcamid >= 0:
-                camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
-            else:   # a name the model lacks: the free camera, as mujoco.Renderer draws id -1
-                camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-                mujoco.mjv_defaultFreeCamera(model, camera)
+            camera.fixedcamid, camera.type = self.ids[name], mujoco.mjtCamera.mjCAMERA_FIXED
         check_gl()
         # Sites are markers, not matter: RGB draws them (Meta-World's goal markers are policy
         # input), depth and segmentation do not (a depth sensor sees none; drawn, robosuite's

@@ -83,22 +83,31 @@ class PickPlaceSubset(PickPlace):
         return reward
 
 
+# The cameras of robosuite's single-arm scenes (the robot's two, then the arena's); PickPlace's
+# bins arena has no sideview.
+CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview",
+           "sideview")
+BINS_CAMERAS = CAMERAS[:-1]
+
+
 @dataclass(frozen=True)
 class Task:
     env: str                                  # robosuite environment class
     kwargs: dict = field(default_factory=dict)
+    cameras: tuple = CAMERAS                  # its scene's
     # The plan, (operator, object) stages of PSL appendix §G, is data: tasks.psl.plans.stages.
 
 
 TASKS = {
     "lift": Task("Lift"),
     "door": Task("Door"),
-    "pick_place_can": Task("PickPlaceCan"),
-    "pick_place_milk": Task("PickPlaceMilk"),
-    "pick_place_cereal": Task("PickPlaceCereal"),
-    "pick_place_bread": Task("PickPlaceBread"),
-    "pick_place_can_bread": Task("PickPlaceSubset", {"objects": ("can", "bread")}),
-    "pick_place_cereal_milk": Task("PickPlaceSubset", {"objects": ("cereal", "milk")}),
+    "pick_place_can": Task("PickPlaceCan", cameras=BINS_CAMERAS),
+    "pick_place_milk": Task("PickPlaceMilk", cameras=BINS_CAMERAS),
+    "pick_place_cereal": Task("PickPlaceCereal", cameras=BINS_CAMERAS),
+    "pick_place_bread": Task("PickPlaceBread", cameras=BINS_CAMERAS),
+    "pick_place_can_bread": Task("PickPlaceSubset", {"objects": ("can", "bread")}, BINS_CAMERAS),
+    "pick_place_cereal_milk": Task("PickPlaceSubset", {"objects": ("cereal", "milk")},
+                                   BINS_CAMERAS),
     # The silver nut is robosuite's RoundNut, the gold one its SquareNut.
     "nut_assembly": Task("NutAssembly"),
     "nut_assembly_round": Task("NutAssemblyRound"),
@@ -243,13 +252,9 @@ class RobosuiteScene(Scene):
                 for controller in robot.part_controllers.values()]
 
 
-# The cameras of robosuite's single-arm scenes (the robot's two, then the arena's).
-CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview",
-           "sideview")
-
-
 def check(cfg) -> None:
-    check_task(cfg, "robosuite", "robosuite", TASKS, CAMERAS)
+    task = TASKS.get(cfg["name"])
+    check_task(cfg, "robosuite", "robosuite", TASKS, task.cameras if task else CAMERAS)
 
 
 def make_args(name: str) -> tuple:

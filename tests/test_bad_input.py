@@ -76,6 +76,9 @@ CASES = {
     "task=kitchen/microwave task.obs=fixed task.fixed_cameras=[agentview]":
         "task kitchen/microwave has no camera 'agentview'; valid: wrist, overview, "
         "overview_right, left_cap, right_cap",
+    "task=robosuite/pick_place_can task.method=psl task.fixed_cameras=[agentview,sideview]":
+        "task robosuite/pick_place_can has no camera 'sideview'; valid: robot0_eye_in_hand, "
+        "robot0_robotview, frontview, birdview, agentview",
     "task=metaworld/hammer task.obs=wrist task.wrist_camera=eye":
         "task metaworld/hammer has no camera 'eye'; valid: gripperPOV, corner, corner2, corner3, "
         "corner4, topview, behindGripper",

@@ -111,7 +111,8 @@ def test_plans_name_known_objects_and_operators(task):
         assert set(grounding) <= {"stage", "bodies", "joint", "part", "grasp_part",
                                   "approach_height", "place_height", "push_distance",
                                   "lift", "turn_angle", "slide_distance", "grasp_yaws",
-                                  "push_direction", "turn_by"}, name
+                                  "push_direction", "turn_by", "reach_in"}, name
+        assert 0 <= grounding.get("reach_in", 0) < 0.2, name
         assert grounding.get("turn_by", "axis") == "axis", name
         assert grounding["stage"] and grounding["bodies"], name
         assert all(isinstance(y, (int, float)) for y in grounding.get("grasp_yaws", [])), name

@@ -140,6 +140,21 @@ def test_without_rotation_the_learner_moves_the_hand_and_never_turns_it():
 
 
 @pytest.mark.extended
+def test_the_far_bin_is_placed_into_from_a_point_moved_toward_the_robot():
+    # bin 1's centre is 0.86 m from the Panda's base: no IK solution holds the hand down over it.
+    # Its reach_in (conf/psl/plans/robosuite.yaml) places the can 9 cm nearer, inside the bin.
+    env, saycan = make("robosuite/pick_place_can", "plan.prompt=skills", "psl.stage_horizon=50")
+    last = episode(env, saycan)[-1]
+    assert last["success"].item() and last["seq_failed"].item() == 0
+    assert last["stages_completed"].item() == 2
+    env.grounding["bin 1"].pop("reach_in")
+    last = episode(env, saycan)[-1]
+    assert last["stage_1_done"].item() == 1 and last["seq_failed"].item() == 1
+    assert env.last_sequencing["reason"] == "no collision-free IK solution"
+    assert not last["success"].item()
+
+
+@pytest.mark.extended
 def test_control_steps_repeat_a_learner_action_and_the_stage_counts_learner_actions():
     moved = {}
     for steps in (1, 2):
@@ -394,6 +409,26 @@ def test_the_last_stage_ends_the_episode_or_runs_to_its_horizon(end_at_last_stag
         assert td["stages_completed"].item() == 1 and td["stage_1_done"].item() == 1
     assert td["truncated"].item() and not td["terminated"].item()
     assert td["learner_steps"].item() == last
+
+
+def test_the_last_stage_may_end_the_episode_only_with_the_tasks_own_success():
+    # psl.last_stage_until_success: the last check held, the episode goes on until the task's
+    # success (robosuite's bins count an object once the hand has left it), or the horizon
+    env, _ = make("robosuite/lift", "psl.last_stage_until_success=true")
+    env.monitor.holds = lambda *args: True   # the grasp's check holds at the first action
+    td, still = env.reset(), torch.zeros(env.action_spec.shape)
+    step, solved_at = 0, 4
+    env.scene.success = lambda: step >= solved_at
+    for step in range(1, solved_at + 1):
+        td = env.step(td.set("action", still))["next"]
+        assert td["done"].item() == (step == solved_at)
+        assert td["stages_completed"].item() == 1 and td["success"].item() == (step == solved_at)
+    assert td["truncated"].item() and td["learner_steps"].item() == solved_at
+    env.scene.success = lambda: False        # never solved: the stage's horizon ends it
+    td = env.reset()
+    for step in range(1, env.stage_horizon + 1):
+        td = env.step(td.set("action", still))["next"]
+        assert td["done"].item() == (step == env.stage_horizon)
 
 
 @pytest.mark.extended

@@ -217,6 +217,7 @@ def test_cameras_open_a_context_at_their_first_image_share_it_and_draw_as_mujoco
     bit: RGB, and depth in metres."""
     import mujoco
 
+    from tasks import TaskConfigError
     from tasks.render import FAST_OFF_FLAGS, Cameras, _Context
     xml = """<mujoco><asset><texture name='grid' type='2d' builtin='checker' width='64'
         height='64' rgb1='.1 .2 .3' rgb2='.8 .6 .4'/><material name='grid' texture='grid'
@@ -252,3 +253,7 @@ def test_cameras_open_a_context_at_their_first_image_share_it_and_draw_as_mujoco
     assert len(_Context.open) == before + 1 and second.rgb("c").any()
     second.close()
     assert len(_Context.open) == before
+    # A name the scene lacks is refused: mujoco would draw its free camera, and `pose` would read
+    # another camera's extrinsics.
+    with pytest.raises(TaskConfigError, match="no camera 'side'; valid: c$"):
+        Cameras(models[0], datas[0], ["c", "side"], 32, "fast")

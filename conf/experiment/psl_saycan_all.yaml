@@ -20,6 +20,10 @@ plan:
   prompt: skills
 psl:
   stage_horizon: 50
+  # §E.4's place skill releases and lifts the arm: the last stage's check (the object at its
+  # target) ends the episode once the task's own success holds (robosuite's bins count an object
+  # only once the hand has left it), else the stage runs on to its horizon
+  last_stage_until_success: true
 budget:
   total_steps: 1          # unused: a scripted policy is evaluated once
   eval_every: 1

@@ -73,7 +73,7 @@ class StageMonitor:
             risen = now[2] - start["start"][2] > self._threshold(stage, "lift")
             return bool(risen and gripper > 0 and self._caged(seen.points(stage.object)))
         if operator == "place":
-            target, moved = seen.position(stage.object), seen.position(held)
+            target, moved = self.sequencer.place_point(stage, seen), seen.position(held)
             if target is None or moved is None:
                 return False
             offset = moved - target
@@ -189,6 +189,7 @@ class PSLEnv(SceneTask):
         self.local_state = cfg["obs"] == "local_state"
         self.stage_horizon = int(cfg["psl"]["stage_horizon"])
         self.end_at_last_stage = bool(cfg["psl"].get("end_at_last_stage", True))
+        self.until_success = bool(cfg["psl"].get("last_stage_until_success", False))
         # The learner's action: the suite's own ([position, rotation, gripper] on robosuite and
         # Kitchen, as the official code's OSC pose), or with psl.rotation=false position and
         # gripper only, a zero rotation command: the hand keeps the orientation it has (the
@@ -293,10 +294,15 @@ class PSLEnv(SceneTask):
                 # last stage runs to its horizon, and a success earns its reward while it lasts
                 # (ended here, its one step is all the critic sees of it). On MW-Assembly it did
                 # not help SAC at 20k actions: 0.0 on 3 seeds (ended here: 0.0 and 0.1 on 2).
-                ep.ended = self.end_at_last_stage
+                ep.ended = self.end_at_last_stage and (ep.success or not self.until_success)
             else:
                 self._enter_stage()   # perceives again, from where the robot now stands
                 seen = None
+        elif finished and self.end_at_last_stage and self.until_success and ep.success:
+            # The last stage held before the task's own success (robosuite counts an object in
+            # its bin once the hand has left it): with psl.last_stage_until_success the episode
+            # went on for it, and ends now.
+            ep.ended = True
         elif ep.stage_t >= self.stage_horizon:
             ep.ended = True
         if seen is not None:
@@ -316,7 +322,7 @@ class PSLEnv(SceneTask):
         ee = self.sequencer.ee_position()
         focus = ep.held if stage.operator == "place" and ep.held else self.sequencer.aim(stage)
         where = seen.position(focus)
-        target = seen.position(stage.object) if stage.operator == "place" else None
+        target = self.sequencer.place_point(stage, seen) if stage.operator == "place" else None
         ep.estimates = {"object": np.zeros(3) if where is None else where - ee,
                         "target": np.zeros(3) if target is None else target - ee,
                         "operator": OPERATORS.index(stage.operator)}

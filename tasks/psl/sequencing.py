@@ -147,12 +147,29 @@ class Sequencer:
             return grasp_label(stage.object)
         return stage.object
 
+    def toward_robot(self, where: np.ndarray) -> np.ndarray:
+        """The unit vector in xy from `where` toward the robot's base."""
+        base = self.scene.data.xpos[self.robot_body_ids[0]]
+        toward = (base - where) * [1.0, 1.0, 0.0]
+        return toward / max(np.linalg.norm(toward), 1e-9)
+
+    def place_point(self, stage: plan_module.Stage, seen: Snapshot) -> np.ndarray | None:
+        """Where a place stage puts the held object: its target's estimated centre, moved
+        `reach_in` m toward the robot where the plan data says so (a target region at the edge of
+        the arm's gripper-down reach)."""
+        where = seen.position(stage.object)
+        reach_in = float(self.grounding[stage.object].get("reach_in", 0.0))
+        if where is None or not reach_in:
+            return where
+        return where + reach_in * self.toward_robot(where)
+
     def target_position(self, stage: plan_module.Stage, seen: Snapshot, held: str | None,
                         back_off: float = 1.0) -> np.ndarray | None:
         """Where the end effector goes for a stage: above the object to grasp, above the target
         region with the held object hanging over it, or beside the handle/knob to act on;
         `back_off` scales the distance kept from the object (when the first pose collides)."""
-        where = seen.position(self.aim(stage))
+        where = (self.place_point(stage, seen) if stage.operator == "place"
+                 else seen.position(self.aim(stage)))
         if where is None:
             return None
         seq, grounding = self.seq, self.grounding[stage.object]
@@ -168,10 +185,7 @@ class Sequencer:
             height = grounding.get("approach_height", seq["place_height"])
             return where + [0.0, 0.0, back_off * float(height)] + hanging
         # push / open / close / turn: stand off from the part, on the robot's side of it.
-        base = self.scene.data.xpos[self.robot_body_ids[0]]
-        toward_robot = (base - where) * [1.0, 1.0, 0.0]
-        toward_robot /= max(np.linalg.norm(toward_robot), 1e-9)
-        return where + back_off * seq["standoff"] * toward_robot
+        return where + back_off * seq["standoff"] * self.toward_robot(where)
 
     # ------------------------------------------------------------------------------- the move
     def go_to(self, stage: plan_module.Stage, held: str | None, rng: np.random.Generator) -> dict:

@@ -26,6 +26,12 @@
 #                           of the part's points (a knob's bar), not from their mean's angle.
 #                   grasp_yaws: degrees about the vertical the hand may also be turned by, in
 #                           order, where no "gripper down" pose clears the scene (the door).
+#                   reach_in: m a place target's point moves toward the robot's base (xy), for a
+#                           region at the edge of the arm's gripper-down reach: bin 1's centre,
+#                           the bins' far corner, is 0.86 m from the Panda's base, where no IK
+#                           solution holds the hand down; 0.06 m in, the can could not be lowered
+#                           into the bin (SayCan: 4 of 4 episodes); 0.09 m in (still 3 cm inside
+#                           the bin's can quadrant) it was placed in 4 of 4.
 #   stage_operators  (only where the internal operator differs from §G's; none here.)
 #
 # Skills: each maps to the (operator, object) stage it executes; `object: X` is the target the
@@ -81,7 +87,7 @@ tasks:
     saycan_plan: ["pick can", "put can in bin 1"]     # ours
     objects:
       "can": {stage: can, bodies: [Can_main]}
-      "bin 1": {stage: can, bodies: [VisualCan_main]}
+      "bin 1": {stage: can, bodies: [VisualCan_main], reach_in: 0.09}
       "bin 2": {stage: milk, bodies: [VisualMilk_main]}
       "bin 3": {stage: cereal, bodies: [VisualCereal_main]}
       "bin 4": {stage: bread, bodies: [VisualBread_main]}
@@ -91,7 +97,7 @@ tasks:
     saycan_plan: ["pick milk", "put milk in bin 2"]   # ours
     objects:
       "milk": {stage: milk, bodies: [Milk_main]}
-      "bin 1": {stage: can, bodies: [VisualCan_main]}
+      "bin 1": {stage: can, bodies: [VisualCan_main], reach_in: 0.09}
       "bin 2": {stage: milk, bodies: [VisualMilk_main]}
       "bin 3": {stage: cereal, bodies: [VisualCereal_main]}
       "bin 4": {stage: bread, bodies: [VisualBread_main]}
@@ -101,7 +107,7 @@ tasks:
     saycan_plan: ["pick cereal", "put cereal in bin 3"]   # ours
     objects:
       "cereal": {stage: cereal, bodies: [Cereal_main]}
-      "bin 1": {stage: can, bodies: [VisualCan_main]}
+      "bin 1": {stage: can, bodies: [VisualCan_main], reach_in: 0.09}
       "bin 2": {stage: milk, bodies: [VisualMilk_main]}
       "bin 3": {stage: cereal, bodies: [VisualCereal_main]}
       "bin 4": {stage: bread, bodies: [VisualBread_main]}
@@ -111,7 +117,7 @@ tasks:
     saycan_plan: ["pick bread slice", "put bread slide in bin 4"]   # ours ("slide": the library's spelling)
     objects:
       "bread slice": {stage: bread, bodies: [Bread_main]}
-      "bin 1": {stage: can, bodies: [VisualCan_main]}
+      "bin 1": {stage: can, bodies: [VisualCan_main], reach_in: 0.09}
       "bin 2": {stage: milk, bodies: [VisualMilk_main]}
       "bin 3": {stage: cereal, bodies: [VisualCereal_main]}
       "bin 4": {stage: bread, bodies: [VisualBread_main]}
@@ -122,7 +128,7 @@ tasks:
     objects:
       "can": {stage: can, bodies: [Can_main]}
       "bread slice": {stage: bread, bodies: [Bread_main]}
-      "bin 1": {stage: can, bodies: [VisualCan_main]}
+      "bin 1": {stage: can, bodies: [VisualCan_main], reach_in: 0.09}
       "bin 2": {stage: milk, bodies: [VisualMilk_main]}
       "bin 3": {stage: cereal, bodies: [VisualCereal_main]}
       "bin 4": {stage: bread, bodies: [VisualBread_main]}
@@ -133,7 +139,7 @@ tasks:
     objects:
       "cereal": {stage: cereal, bodies: [Cereal_main]}
       "milk": {stage: milk, bodies: [Milk_main]}
-      "bin 1": {stage: can, bodies: [VisualCan_main]}
+      "bin 1": {stage: can, bodies: [VisualCan_main], reach_in: 0.09}
       "bin 2": {stage: milk, bodies: [VisualMilk_main]}
       "bin 3": {stage: cereal, bodies: [VisualCereal_main]}
       "bin 4": {stage: bread, bodies: [VisualBread_main]}
