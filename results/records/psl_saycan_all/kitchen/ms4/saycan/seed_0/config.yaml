@@ -48,6 +48,7 @@ task:
     control_steps: 1
     rotation: true
     end_at_last_stage: true
+    last_stage_until_success: true
     lift: 0.02
     cage_margin: 0.01
     cage_points: 5
@@ -153,6 +154,7 @@ psl:
   control_steps: 1
   rotation: true
   end_at_last_stage: true
+  last_stage_until_success: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5

@@ -47,6 +47,8 @@ task:
     stage_horizon: 50
     control_steps: 1
     rotation: true
+    end_at_last_stage: true
+    last_stage_until_success: true
     lift: 0.02
     cage_margin: 0.01
     cage_points: 5
@@ -148,6 +150,8 @@ psl:
   stage_horizon: 50
   control_steps: 1
   rotation: true
+  end_at_last_stage: true
+  last_stage_until_success: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5

@@ -45,6 +45,10 @@ task:
     waypoint_tolerance: 0.01
   psl:
     stage_horizon: 50
+    control_steps: 1
+    rotation: true
+    end_at_last_stage: true
+    last_stage_until_success: true
     lift: 0.02
     cage_margin: 0.01
     cage_points: 5
@@ -147,6 +151,10 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 50
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
+  last_stage_until_success: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5

@@ -145,7 +145,7 @@ name: ur10_tab4_5
 seed: 4
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: stages
@@ -174,6 +174,9 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 25
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5

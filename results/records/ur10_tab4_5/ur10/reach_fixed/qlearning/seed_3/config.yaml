@@ -89,6 +89,8 @@ task:
     place_reward: 20.0
     far_penalty: -1.0
     shaping: progress
+  trace_evaluations: all
+  trace_step: 1
   metrics:
   - steps_to_target
   - optimal_steps
@@ -133,7 +135,7 @@ name: ur10_tab4_5
 seed: 3
 threads: 1
 num_envs: 1
-progress: true
+progress: false
 plan:
   source: cached
   prompt: stages
@@ -162,11 +164,14 @@ seq:
   waypoint_tolerance: 0.01
 psl:
   stage_horizon: 25
+  control_steps: 1
+  rotation: true
+  end_at_last_stage: true
   lift: 0.02
   cage_margin: 0.01
   cage_points: 5
   place_radius: 0.05
-  place_height: 0.08
+  place_height: 0.04
   push_distance: 0.05
   slide_distance: 0.1
   turn_angle: 0.3
