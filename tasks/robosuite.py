@@ -87,7 +87,7 @@ class PickPlaceSubset(PickPlace):
 # bins arena has no sideview.
 CAMERAS = ("robot0_eye_in_hand", "robot0_robotview", "frontview", "birdview", "agentview",
            "sideview")
-BINS_CAMERAS = CAMERAS[:-1]
+BINS_CAMERAS = tuple(name for name in CAMERAS if name != "sideview")
 
 
 @dataclass(frozen=True)

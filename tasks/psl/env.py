@@ -298,10 +298,10 @@ class PSLEnv(SceneTask):
             else:
                 self._enter_stage()   # perceives again, from where the robot now stands
                 seen = None
-        elif finished and self.end_at_last_stage and self.until_success and ep.success:
+        elif finished and self.end_at_last_stage and ep.success:
             # The last stage held before the task's own success (robosuite counts an object in
-            # its bin once the hand has left it): with psl.last_stage_until_success the episode
-            # went on for it, and ends now.
+            # its bin once the hand has left it): psl.last_stage_until_success kept the episode
+            # going for it, and it ends now.
             ep.ended = True
         elif ep.stage_t >= self.stage_horizon:
             ep.ended = True
