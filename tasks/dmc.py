@@ -5,11 +5,13 @@ each a config value. Frames stay uint8 channels-first; learners scale them.
 """
 from __future__ import annotations
 
+import collections
+
 import dm_env
 import numpy as np
 from dm_control import suite
+from dm_control.mujoco.engine import Camera
 from dm_control.rl import control
-from dm_control.suite.wrappers import pixels
 from torchrl.envs import CatTensors, DoubleToFloat, PermuteTransform
 from torchrl.envs.libs.dm_control import DMControlWrapper
 
@@ -60,14 +62,52 @@ class ActionRepeat(dm_env.Environment):
         return getattr(self._env, name)
 
 
+class Pixels(dm_env.Environment):
+    """The frames alone (`pixels`, HxWx3 uint8), as dm_control's pixels.Wrapper(pixels_only=True)
+    gives them, drawn through one Camera kept for the env's life: the wrapper's physics.render
+    builds a Camera, and allocates its scene, for every frame (11 of an 84x84 frame's 27 ms under
+    llvmpipe). The frames are the same, pixel for pixel (tests/test_dmc)."""
+
+    def __init__(self, env, size: int, camera_id: int, render_flag_overrides: dict):
+        self._env, self._flags = env, render_flag_overrides
+        self._camera = Camera(env.physics, height=size, width=size, camera_id=camera_id)
+        frame = self._frame()
+        self._spec = collections.OrderedDict(
+            pixels=dm_env.specs.Array(frame.shape, frame.dtype, name="pixels"))
+
+    def _frame(self) -> np.ndarray:
+        return self._camera.render(render_flag_overrides=self._flags)
+
+    def _with_frame(self, time_step):
+        return time_step._replace(observation=collections.OrderedDict(pixels=self._frame()))
+
+    def reset(self):
+        return self._with_frame(self._env.reset())
+
+    def step(self, action):
+        return self._with_frame(self._env.step(action))
+
+    def observation_spec(self):
+        return self._spec
+
+    def action_spec(self):
+        return self._env.action_spec()
+
+    def reward_spec(self):
+        return self._env.reward_spec()
+
+    def __getattr__(self, name):  # physics, task, ... for TorchRL
+        return getattr(self._env, name)
+
+
 class DMCWrapper(DMControlWrapper):
     """TorchRL's wrapper, also accepting the action-repeated env (it checks for dm_control types),
     and resumable mid-episode: the simulator's integration state, the task's random stream and
     the episode's step count are saved and restored."""
 
     def _check_kwargs(self, kwargs):
-        if not isinstance(kwargs.get("env"), (ActionRepeat, pixels.Wrapper)):
-            raise TypeError("DMCWrapper wraps an ActionRepeat or pixels.Wrapper env")
+        if not isinstance(kwargs.get("env"), (ActionRepeat, Pixels)):
+            raise TypeError("DMCWrapper wraps an ActionRepeat or Pixels env")
 
     def _control_env(self) -> control.Environment:
         env = self._env
@@ -148,9 +188,8 @@ def make(cfg, seed: int, evaluation: bool = False):
     if cfg["obs"] == "fixed":
         # Model-side settings must precede the first render, which creates the GL context.
         render.apply_to_model(env.physics.model.ptr, cfg["render"], int(cfg["image_size"]))
-        env = pixels.Wrapper(env, pixels_only=True, render_kwargs={
-            "height": cfg["image_size"], "width": cfg["image_size"], "camera_id": camera(cfg),
-            "render_flag_overrides": render.render_flag_overrides(cfg["render"])})
+        env = Pixels(env, int(cfg["image_size"]), camera(cfg),
+                     render.render_flag_overrides(cfg["render"]))
     wrapped = DMCWrapper(env)
     if cfg["obs"] == "fixed":
         out = Stacked(wrapped, int(cfg["frame_stack"]),

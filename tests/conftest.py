@@ -174,6 +174,14 @@ def pytest_configure(config):
                                        "runs these, and CI runs both")
 
 
+def pytest_collection_finish(session):
+    """What collection built (the test modules, their parameters, the spec builds they decide
+    pairs from) lives as long as the session: out of the collector's sight too, or each test's
+    collection walks it (~90 ms, ~500 times a suite)."""
+    gc.collect()
+    gc.freeze()
+
+
 def pytest_collection_modifyitems(config, items):
     """The longest tests first. pytest-xdist hands tests out in collection order (one at a time:
     the Makefile's --maxschedchunk=1), so they spread over the workers from the start instead of

@@ -35,6 +35,22 @@ def test_fast_profile_keeps_shape_and_dtype_and_scene():
     assert difference < 20
 
 
+@pytest.mark.parametrize("profile", ["default", "fast"])
+def test_frames_are_the_ones_dm_control_renders(profile):
+    """The env draws through one Camera kept for its life; dm_control's physics.render (the path
+    of its pixels.Wrapper) builds one a frame: the same frames, step after step."""
+    cfg = dmc("task.obs=fixed", f"task.render={profile}", "task.frame_stack=1")
+    env = tasks.make(cfg, seed=0)
+    physics = env.base_env._env.physics
+    own_path = {"height": cfg.image_size, "width": cfg.image_size,
+                "camera_id": tasks.dmc.camera(cfg),
+                "render_flag_overrides": tasks.render.render_flag_overrides(profile)}
+    step = env.reset()
+    for _ in range(5):
+        assert np.array_equal(step["pixels"].permute(1, 2, 0).numpy(), physics.render(**own_path))
+        step = env.rand_step(step)["next"]
+
+
 def test_action_repeat_sums_rewards_and_counts_steps():
     cfg = dmc()
     env = tasks.make(cfg, seed=3)
