@@ -29,22 +29,12 @@ from tasks.base import (
 OBS_MODES = ("state", "fixed")
 
 
-class ActionRepeat(dm_env.Environment):
-    """Repeat each action, summing rewards, below the pixel wrapper: one frame is rendered per
-    agent step, not one per simulator step (TorchRL's frame_skip sits above the renderer)."""
+class _Wrapper(dm_env.Environment):
+    """A dm_env env over another that passes through what it does not change (physics, task, ...
+    for the wrappers above and TorchRL)."""
 
-    def __init__(self, env, repeat: int):
-        self._env, self._repeat = env, repeat
-
-    def step(self, action):
-        reward, discount = 0.0, 1.0
-        for _ in range(self._repeat):
-            time_step = self._env.step(action)
-            reward += (time_step.reward or 0.0) * discount
-            discount *= time_step.discount
-            if time_step.last():
-                break
-        return time_step._replace(reward=reward, discount=discount)
+    def __init__(self, env):
+        self._env = env
 
     def reset(self):
         return self._env.reset()
@@ -58,28 +48,45 @@ class ActionRepeat(dm_env.Environment):
     def reward_spec(self):
         return self._env.reward_spec()
 
-    def __getattr__(self, name):  # physics, task, ... for the pixel wrapper and TorchRL
+    def __getattr__(self, name):
         return getattr(self._env, name)
 
 
-class Pixels(dm_env.Environment):
+class ActionRepeat(_Wrapper):
+    """Repeat each action, summing rewards, below the pixel wrapper: one frame is rendered per
+    agent step, not one per simulator step (TorchRL's frame_skip sits above the renderer)."""
+
+    def __init__(self, env, repeat: int):
+        super().__init__(env)
+        self._repeat = repeat
+
+    def step(self, action):
+        reward, discount = 0.0, 1.0
+        for _ in range(self._repeat):
+            time_step = self._env.step(action)
+            reward += (time_step.reward or 0.0) * discount
+            discount *= time_step.discount
+            if time_step.last():
+                break
+        return time_step._replace(reward=reward, discount=discount)
+
+
+class Pixels(_Wrapper):
     """The frames alone (`pixels`, HxWx3 uint8), as dm_control's pixels.Wrapper(pixels_only=True)
     gives them, drawn through one Camera kept for the env's life: the wrapper's physics.render
     builds a Camera, and allocates its scene, for every frame (11 of an 84x84 frame's 27 ms under
     llvmpipe). The frames are the same, pixel for pixel (tests/test_dmc)."""
 
     def __init__(self, env, size: int, camera_id: int, render_flag_overrides: dict):
-        self._env, self._flags = env, render_flag_overrides
+        super().__init__(env)
+        self._flags = render_flag_overrides
         self._camera = Camera(env.physics, height=size, width=size, camera_id=camera_id)
-        frame = self._frame()
         self._spec = collections.OrderedDict(
-            pixels=dm_env.specs.Array(frame.shape, frame.dtype, name="pixels"))
-
-    def _frame(self) -> np.ndarray:
-        return self._camera.render(render_flag_overrides=self._flags)
+            pixels=dm_env.specs.Array((size, size, 3), np.uint8, name="pixels"))
 
     def _with_frame(self, time_step):
-        return time_step._replace(observation=collections.OrderedDict(pixels=self._frame()))
+        frame = self._camera.render(render_flag_overrides=self._flags)
+        return time_step._replace(observation=collections.OrderedDict(pixels=frame))
 
     def reset(self):
         return self._with_frame(self._env.reset())
@@ -89,15 +96,6 @@ class Pixels(dm_env.Environment):
 
     def observation_spec(self):
         return self._spec
-
-    def action_spec(self):
-        return self._env.action_spec()
-
-    def reward_spec(self):
-        return self._env.reward_spec()
-
-    def __getattr__(self, name):  # physics, task, ... for TorchRL
-        return getattr(self._env, name)
 
 
 class DMCWrapper(DMControlWrapper):
