@@ -23,8 +23,11 @@ from __future__ import annotations
 import tasks  # noqa: F401
 
 # isort: split
+import ctypes
+import ctypes.util
 import importlib
 import math
+import platform
 from collections.abc import Mapping
 from types import MappingProxyType
 
@@ -116,6 +119,22 @@ def native_bf16(device: torch.device) -> bool:
         return bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
     except (AttributeError, RuntimeError):
         return False
+
+
+def retain_freed_memory() -> None:
+    """Make this process's malloc (glibc's) keep freed memory for the next allocation, as jemalloc
+    and tcmalloc do (PyTorch's CPU tuning guide recommends them for this). By default glibc maps
+    each large block afresh and hands freed heap tops back to the kernel, so a learner's large
+    tensors come back as new zero-filled pages every update: a DrQ-v2 update at batch 256 took
+    ~50k page faults and 0.43-0.63 s, against ~70 and 0.39 s with them kept. The arithmetic is
+    the same. Elsewhere (no glibc) it does nothing."""
+    libc_path = ctypes.util.find_library("c")
+    libc = ctypes.CDLL(libc_path) if libc_path else None
+    if libc is None or not hasattr(libc, "mallopt") or platform.libc_ver()[0] != "glibc":
+        return
+    m_trim_threshold, m_mmap_threshold = -1, -3   # malloc.h
+    libc.mallopt(m_mmap_threshold, 1 << 30)    # blocks up to 1 GiB from the heap, reused
+    libc.mallopt(m_trim_threshold, 1 << 30)    # freed memory back to the kernel past 1 GiB only
 
 
 def polyak(target_params: list, online_params: list, tau: float) -> None:

@@ -90,6 +90,20 @@ def single_thread(enabled: bool):
             torch.set_num_threads(threads)
 
 
+@contextlib.contextmanager
+def frozen(module: nn.Module):
+    """The module's parameters out of the autograd graphs built inside: backward computes no
+    gradients for them (the gradients through them, to their inputs, are unchanged)."""
+    params = [p for p in module.parameters() if p.requires_grad]
+    for p in params:
+        p.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for p in params:
+            p.requires_grad_(True)
+
+
 def orthogonal_init(module: nn.Module) -> None:
     if isinstance(module, nn.Linear):
         nn.init.orthogonal_(module.weight.data)
@@ -115,7 +129,9 @@ class Encoder(nn.Module):
         (exactly: W/255 and b - 0.5 sum W), which saves two float passes over the batch."""
         dtype = torch.get_autocast_dtype(obs.device.type) if torch.is_autocast_enabled(
             obs.device.type) else torch.float32
-        x = obs.to(dtype=dtype, memory_format=torch.channels_last)
+        # the cast first, then the layout: one pass converting 9-channel uint8 frames straight to
+        # channels-last took 16 ms a batch of 256, the two passes 6 ms (the same tensor)
+        x = obs.to(dtype).contiguous(memory_format=torch.channels_last)
         first = self.convnet[0]
         x = F.relu(F.conv2d(x, first.weight / 255.0,
                             first.bias - 0.5 * first.weight.sum(dim=(1, 2, 3)), stride=2))
@@ -448,8 +464,10 @@ class DrQV2(Algorithm):
         self.optimizers["critic"].step()
         self.optimizers["encoder"].step()
 
-        # The actor learns from detached features: the encoder is the critic's alone.
-        with self._autocast():
+        # The actor learns from detached features: the encoder is the critic's alone. The
+        # critic's own gradients of this loss would be cleared unused by its next update (as in
+        # the official code): frozen, they are not computed (~5% of an update).
+        with self._autocast(), frozen(self.critic):
             policy_action = truncated_normal_sample(self.actor(features.detach()), std,
                                                     self.stddev_clip)
             actor_q1, actor_q2 = self.critic(features.detach(), policy_action)

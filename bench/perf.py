@@ -408,6 +408,8 @@ def main(argv=None) -> int:
                         help="where P4 writes its frames (default: the system's temp folder)")
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
+    import algos
+    algos.retain_freed_memory()   # as a training run does (bench.runner), for both sides
     p1_steps, p1_rounds = (200, 2) if args.quick else (2000, 5)
     if args.p1_family:
         rows, sac, dqn, ppo = p1_rows(p1_steps, p1_rounds, families=(args.p1_family,)), *[None] * 3

@@ -206,6 +206,7 @@ def train(cfg: DictConfig, run_dir: Path, variant: str = "") -> dict:
 
 def _train(cfg, record: RunRecord, counters: Counters, identity: dict, opened: list) -> dict:
     torch.set_num_threads(int(cfg.threads))
+    algos.retain_freed_memory()
     logging.getLogger("torchrl").setLevel(logging.WARNING)  # per-buffer INFO lines drown the bar
     seed_everything(int(cfg.seed))
     budget, num_envs, seed = cfg.budget, int(cfg.num_envs), int(cfg.seed)

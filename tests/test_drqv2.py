@@ -158,6 +158,49 @@ def test_a_saturated_actor_still_gets_gradients_under_bf16_autocast():
     assert actor.policy[-1].bias.grad.abs().item() > 0
 
 
+@pytest.mark.parametrize("precision", ["fp32", "bf16"])
+def test_the_actor_update_leaves_the_critic_and_all_numbers_as_an_unfrozen_one(
+        tmp_path, monkeypatch, precision):
+    """The actor's loss is backpropagated with the critic frozen (no critic gradients computed,
+    since the critic's next update clears them unused): three updates give every network's
+    parameters to the bit of the same updates with the critic's gradients computed."""
+    import contextlib
+
+    from torchrl.data import Bounded, Composite, Unbounded
+
+    from algos import drqv2
+    from bench.config import compose_config
+    cfg = compose_config("task=dmc/cartpole_swingup", "task.obs=fixed", "algo=drqv2",
+                         "algo.batch_size=8", f"algo.precision={precision}").algo
+    observation_spec = Composite(pixels=Unbounded((9, 84, 84), dtype=torch.uint8))
+    action_spec = Bounded(-1.0, 1.0, (1,))
+    generator = torch.Generator().manual_seed(0)
+
+    def frames():
+        return torch.randint(0, 256, (8, 9, 84, 84), dtype=torch.uint8, generator=generator)
+    batches = [(frames(), torch.rand(8, 1, generator=generator) * 2 - 1,
+                torch.rand(8, 1, generator=generator), torch.ones(8, 1), frames())
+               for _ in range(3)]
+
+    def trained(frozen, workdir):
+        monkeypatch.setattr(drqv2, "frozen", frozen)
+        torch.manual_seed(0)
+        agent = drqv2.build(cfg, observation_spec, action_spec, workdir=workdir)
+        for batch in batches:
+            agent.update_networks(*batch)
+        return agent
+
+    ours = trained(drqv2.frozen, tmp_path / "frozen")
+    unfrozen = trained(lambda module: contextlib.nullcontext(), tmp_path / "unfrozen")
+    # the critic's gradients: its own loss's alone, against those plus the actor loss's
+    assert not all(torch.equal(a.grad, b.grad) for a, b in zip(ours.critic.parameters(),
+                                                               unfrozen.critic.parameters()))
+    for name in ("encoder", "actor", "critic", "critic_target"):
+        for key, value in getattr(ours, name).state_dict().items():
+            assert torch.equal(value, getattr(unfrozen, name).state_dict()[key]), (name, key)
+    assert all(p.requires_grad for p in ours.critic.parameters())   # thawed after each update
+
+
 def test_replay_rss_measures_and_cleans_up(tmp_path):
     from tests.conftest import run_cli
     result = run_cli("bench.replay_rss", "--transitions", "3000", "--dir", str(tmp_path))

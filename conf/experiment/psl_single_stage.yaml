@@ -36,6 +36,19 @@ sweeps:
   # from 0.01 alone it lifted in 3 of 10 episodes at 7.5k and lost it by 10k
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
      algo.critic_layer_norm: "True", task: robosuite/lift}
+  # ... and K-Light the same way: from 0.01 alone its seeds reached 1.0 by 7.5k-12.5k and
+  # each lost it within a few evaluations
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     algo.critic_layer_norm: "True", task: kitchen/light_switch}
+  # K-Burner and K-Kettle from 0.01 with the last stage run on until the task's own success
+  # (or the stage's horizon): from 0.01 their stage checks held before Kitchen counted the
+  # success (the knob's estimated turn, the kettle's estimated push), which ended those
+  # episodes as failures, in 4 of K-Burner's 27 evaluations (seed 0's final one among them)
+  # and 1 of K-Kettle seed 0's 9
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     psl.last_stage_until_success: "True", task: kitchen/top_left_burner}
+  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
+     psl.last_stage_until_success: "True", task: kitchen/kettle}
   # ... and with LayerNorm critics at 4 updates a learner step (the temperature from 1.0 then
   # falls 4x as fast; an update is ~10 ms beside a PSL step's ~80 ms of rendering)
   - {task.method: psl, task.obs: local_state, algo: sac, algo.critic_layer_norm: "True",
@@ -238,6 +251,24 @@ table:
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/light_switch, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01, LayerNorm critics) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/light_switch, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/top_left_burner, algo: sac, variant: "algo.alpha_init=0.01,psl.last_stage_until_success=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, last stage until the task's success)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps, the last stage run on until the task's own success; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/top_left_burner, algo: sac, variant: "algo.alpha_init=0.01,psl.last_stage_until_success=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, last stage until the task's success)", metric: success_rate, reach: converged, x: episodes}
+  - {task: kitchen/kettle, algo: sac, variant: "algo.alpha_init=0.01,psl.last_stage_until_success=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, last stage until the task's success)", metric: success_rate, comparable: false,
+     note: "SAC (temperature from 0.01) on local state at 20k learner steps, the last stage run on until the task's own success; the paper: DrQ-v2 on the wrist camera",
+     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
+  - {task: kitchen/kettle, algo: sac, variant: "algo.alpha_init=0.01,psl.last_stage_until_success=True,task.method=psl,task.obs=local_state",
+     label: "PSL (SAC, local state, alpha from 0.01, last stage until the task's success)", metric: success_rate, reach: converged, x: episodes}
   - {task: robosuite/lift, algo: sac, variant: "algo.critic_layer_norm=True,algo.updates_per_step=4,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, LayerNorm critics, 4 updates a step)", metric: success_rate, comparable: false,
      note: "SAC (LayerNorm critics, 4 updates a learner step) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
