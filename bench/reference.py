@@ -220,3 +220,57 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
         row["note"] = row["note"] or ("no run got there" if "reach" in spec
                                       else "no episode arrived: no value to compare")
     return row
+
+
+# --- PSL shortfalls --------------------------------------------------------------------------
+SHORTFALL_COLUMNS = ["task", "label", "variant", "seed", "success_rate", "last_stage_held",
+                     "seq_failed", "cause"]
+
+
+def last_stage_held(final: dict) -> float:
+    """The fraction of a PSL run's final evaluation episodes whose last stage's check held
+    (`stage_<k>_done` of the plan's last k); NaN for a run without stages."""
+    stages = [key for key in final if key.startswith("stage_") and key.endswith("_done")]
+    if not stages:
+        return float("nan")
+    return float(final[max(stages, key=lambda key: int(key.split("_")[1]))])
+
+
+def shortfall_cause(final: dict, met_at: float) -> str:
+    """Why a PSL run's final evaluation fell short of `met_at` success, from its own episode
+    metrics (Sequencing, termination check or learning): `met` where it did not; else
+    `Sequencing` where the module failed in an episode; else `termination check` where the last
+    stage's check from vision held in more episodes than the task's own success did (each of
+    those episodes ended there, as a failure); else `learning`."""
+    success = float(final.get("success_rate", float("nan")))
+    if success >= met_at:
+        return "met"
+    if float(final.get("seq_failed", 0.0)) > 0:
+        return "Sequencing"
+    if last_stage_held(final) > success:
+        return "termination check"
+    return "learning"
+
+
+def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
+               met_at: float) -> pd.DataFrame:
+    """One row per completed PSL run behind the experiment's final success rows: its success, how
+    often its last stage's check held, its Sequencing failures and `shortfall_cause`. E2E runs
+    (no stages) are not PSL's shortfalls and are left out."""
+    rows, seen = [], set()
+    for spec in specs:
+        if spec["metric"] != "success_rate" or "reach" in spec:
+            continue
+        mine = runs_for_row(runs_of(runs, experiment, spec), spec)
+        for run in mine[mine.status == "completed"].itertuples():
+            final = run.final_metrics
+            if "stages_completed" not in final or run.run_dir in seen:
+                continue
+            seen.add(run.run_dir)
+            rows.append({"task": run.task, "label": spec.get("label", run.algo),
+                         "variant": run.variant, "seed": int(run.seed),
+                         "success_rate": float(final.get("success_rate", float("nan"))),
+                         "last_stage_held": last_stage_held(final),
+                         "seq_failed": float(final.get("seq_failed", 0.0)),
+                         "cause": shortfall_cause(final, met_at)})
+    return pd.DataFrame(rows, columns=SHORTFALL_COLUMNS)

@@ -24,12 +24,14 @@ from bench.reference import (
     PROJECT_ROOT,
     TABLE_COLUMNS,
     compare,
+    experiment_config,
     experiment_sweeps,
     experiment_table_files,
     experiment_tables,
     load_paper_table,
     paper_table_of,
     runs_of,
+    shortfalls,
 )
 from bench.stats import load_runs
 
@@ -116,6 +118,32 @@ def to_markdown(table: pd.DataFrame, name: str, experiment: str | None = None) -
     return "\n".join(lines) + "\n"
 
 
+def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) -> str:
+    """The section under a PSL experiment's table (`shortfalls_below: <success>` in its config):
+    how many tasks a PSL row meets `met_at` on, and each completed PSL run short of it with the
+    cause its own episodes show (`bench.reference.shortfall_cause`)."""
+    psl = table[(table.metric == "success_rate") & table.label.str.startswith("PSL")]
+    met = sorted(set(psl[(psl.n_seeds >= 3) & (psl.iqm >= met_at)].task))
+    short = runs[runs.cause != "met"]
+    counts = ", ".join(f"{cause} {n}" for cause, n in sorted(
+        short.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
+    lines = ["", f"## PSL's shortfalls at the final evaluation (success < {met_at:g})", "",
+             (f"Tasks where a PSL row's IQM is >= {met_at:g} over >= 3 seeds: {len(met)} of "
+              f"{psl.task.nunique()}" + (f" ({', '.join(met)})" if met else "") + ". "
+              f"Completed PSL runs: {len(runs)}, {len(short)} short of it"
+              + (f" ({counts})" if counts else "") + ". A run's cause, from its final "
+              "evaluation's episodes: `Sequencing` where the module failed in one; else "
+              "`termination check` where the last stage's check from vision held in more "
+              "episodes than the task's own success (each such episode ended there, a failure); "
+              "else `learning`."), "",
+             ("| task | learner | seed | success | last stage's check held | Sequencing failed "
+              "| cause |"), "|---|---|---|---|---|---|---|"]
+    for r in short.sort_values(["task", "label", "seed"]).itertuples():
+        lines.append(f"| {r.task} | {r.label} | {r.seed} | {_number(r.success_rate)} "
+                     f"| {_number(r.last_stage_held)} | {_number(r.seq_failed)} | {r.cause} |")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv=None) -> int:
     parser = ToolParser(description=__doc__.splitlines()[0])
     parser.add_argument("overrides", nargs="*", help="experiment=<name> and sweep overrides")
@@ -157,9 +185,14 @@ def main(argv=None) -> int:
         print(f"{name}: no records under {records_dir}; every row is not_run", file=sys.stderr)
     table = experiment_table(name, runs)
     tables_dir = args.root / "tables"
+    text = to_markdown(table, name)
+    if (met_at := experiment_config(name).get("shortfalls_below")) is not None:
+        short = shortfalls(runs, name, experiment_tables()[name], float(met_at))
+        atomic_write(tables_dir / f"{name}_shortfalls.csv", short.to_csv(index=False))
+        text += shortfalls_markdown(table, short, float(met_at))
     atomic_write(tables_dir / f"{name}.csv", table.to_csv(index=False))
-    atomic_write(tables_dir / f"{name}.md", to_markdown(table, name))
-    print(to_markdown(table, name))
+    atomic_write(tables_dir / f"{name}.md", text)
+    print(text)
     specs = experiment_tables()[name]
     for file, paper_tables in experiment_table_files(name).items():
         part = table[[paper_table_of(spec) in paper_tables for spec in specs]]

@@ -13,6 +13,9 @@ defaults:
   - override /budget: cpu
 
 name: psl_single_stage
+# the issue's target (>= 9 of the 11 at success >= 0.9): the table's last section names each
+# PSL run's shortfall with its cause (bench.reproduce)
+shortfalls_below: 0.9
 budget:
   eval_episodes: 10
 
@@ -43,7 +46,7 @@ sweeps:
   # K-Burner and K-Kettle from 0.01 with the last stage run on until the task's own success
   # (or the stage's horizon): from 0.01 their stage checks held before Kitchen counted the
   # success (the knob's estimated turn, the kettle's estimated push), which ended those
-  # episodes as failures, in 4 of K-Burner's 27 evaluations (seed 0's final one among them)
+  # episodes as failures, in 4 of K-Burner's 27 evaluations (seed 2's final one among them)
   # and 1 of K-Kettle seed 0's 9
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
      psl.last_stage_until_success: "True", task: kitchen/top_left_burner}

@@ -1,0 +1,68 @@
+"""Each PSL run short of the target success is named with its cause from its own final episodes:
+the Sequencing module failing, the last stage's vision check ending episodes the task had not
+succeeded in, or else the learner; and the tasks a PSL row meets are counted by IQM over >= 3
+seeds."""
+import pandas as pd
+
+from bench.reference import shortfall_cause, shortfalls
+from bench.reproduce import shortfalls_markdown
+
+
+def final(success, held, seq_failed=0.0, stages=1):
+    metrics = {"success_rate": success, "seq_failed": seq_failed, "stages_completed": held}
+    metrics.update({f"stage_{k}_done": 1.0 for k in range(1, stages)})
+    metrics[f"stage_{stages}_done"] = held
+    return metrics
+
+
+def test_each_cause_from_a_final_evaluation():
+    assert shortfall_cause(final(1.0, 1.0), 0.9) == "met"
+    assert shortfall_cause(final(0.9, 0.0), 0.9) == "met"          # succeeded, check missed
+    assert shortfall_cause(final(0.0, 1.0, seq_failed=0.2), 0.9) == "Sequencing"
+    assert shortfall_cause(final(0.0, 1.0), 0.9) == "termination check"
+    assert shortfall_cause(final(0.3, 0.2), 0.9) == "learning"       # held less than it succeeded
+    assert shortfall_cause(final(0.0, 0.0), 0.9) == "learning"
+    # a multi-stage plan: its last stage's check, not the earlier ones
+    assert shortfall_cause(final(0.0, 0.0, stages=3), 0.9) == "learning"
+    assert shortfall_cause(final(0.2, 0.6, stages=3), 0.9) == "termination check"
+
+
+def runs_frame(rows):
+    return pd.DataFrame([{"run_dir": f"r{i}", "task": task, "algo": "sac", "seed": seed,
+                          "status": status, "experiment": "x", "variant": variant,
+                          "final_metrics": metrics}
+                         for i, (task, variant, seed, status, metrics) in enumerate(rows)])
+
+
+def test_shortfalls_list_psl_runs_only_with_their_causes_and_count_the_tasks_met():
+    psl = "task.method=psl,task.obs=local_state"
+    runs = runs_frame([
+        ("kitchen/kettle", psl, 0, "completed", final(0.0, 1.0)),
+        ("kitchen/kettle", psl, 1, "completed", final(1.0, 1.0)),
+        ("kitchen/kettle", psl, 2, "failed", {}),                          # no final evaluation
+        ("kitchen/kettle", "", 0, "completed", {"success_rate": 0.0}),     # E2E: not PSL's
+        ("kitchen/slide_cabinet", psl, 0, "completed", final(0.0, 0.0, seq_failed=0.1)),
+    ])
+    specs = [{"task": t, "algo": "sac", "variant": v, "label": label, "metric": "success_rate"}
+             for t in ("kitchen/kettle", "kitchen/slide_cabinet")
+             for v, label in ((psl, "PSL (SAC, local state)"), ("", "E2E (SAC, state)"))]
+    specs.append({**specs[0], "reach": "converged", "x": "episodes"})   # not a final-success row
+    short = shortfalls(runs, "x", specs, 0.9)
+    assert sorted(zip(short.task, short.seed, short.cause)) == [
+        ("kitchen/kettle", 0, "termination check"), ("kitchen/kettle", 1, "met"),
+        ("kitchen/slide_cabinet", 0, "Sequencing")]
+    assert set(short.label) == {"PSL (SAC, local state)"}
+
+    table = pd.DataFrame([
+        {"task": "kitchen/kettle", "label": "PSL (SAC, local state)", "metric": "success_rate",
+         "n_seeds": 3, "iqm": 0.95},
+        {"task": "kitchen/slide_cabinet", "label": "PSL (SAC, local state)",
+         "metric": "success_rate", "n_seeds": 2, "iqm": 1.0},            # too few seeds to count
+        {"task": "kitchen/slide_cabinet", "label": "E2E (SAC, state)", "metric": "success_rate",
+         "n_seeds": 3, "iqm": 1.0}])                                       # not PSL
+    text = shortfalls_markdown(table, short, 0.9)
+    assert "1 of 2 (kitchen/kettle)" in text
+    assert "3, 2 short of it (Sequencing 1, termination check 1)" in text
+    assert ("| kitchen/kettle | PSL (SAC, local state) | 0 | 0.00 | 1.00 | 0.00 "
+            "| termination check |") in text
+    assert "| 1 | 1.00" not in text   # the run that met it is counted, not listed
