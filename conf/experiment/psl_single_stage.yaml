@@ -39,10 +39,6 @@ sweeps:
   # from 0.01 alone it lifted in 3 of 10 episodes at 7.5k and lost it by 10k
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
      algo.critic_layer_norm: "True", task: robosuite/lift}
-  # ... and K-Light the same way: from 0.01 alone its seeds reached 1.0 by 7.5k-12.5k and
-  # each lost it within a few evaluations
-  - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
-     algo.critic_layer_norm: "True", task: kitchen/light_switch}
   # K-Burner and K-Kettle from 0.01 with the last stage run on until the task's own success
   # (or the stage's horizon): from 0.01 their stage checks held before Kitchen counted the
   # success (the knob's estimated turn, the kettle's estimated push), which ended those
@@ -253,12 +249,6 @@ table:
      note: "SAC (temperature from 0.01, LayerNorm critics) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
      paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
   - {task: robosuite/lift, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: episodes}
-  - {task: kitchen/light_switch, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
-     label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, comparable: false,
-     note: "SAC (temperature from 0.01, LayerNorm critics) on local state at 20k learner steps; the paper: DrQ-v2 on the wrist camera",
-     paper: {source: psl_appendix, table: C.2-text, method: PSL, task: single-stage (11 tasks), metric: asymptotic_success_rate}}
-  - {task: kitchen/light_switch, algo: sac, variant: "algo.alpha_init=0.01,algo.critic_layer_norm=True,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, alpha from 0.01, LayerNorm critics)", metric: success_rate, reach: converged, x: episodes}
   - {task: kitchen/top_left_burner, algo: sac, variant: "algo.alpha_init=0.01,psl.last_stage_until_success=True,task.method=psl,task.obs=local_state",
      label: "PSL (SAC, local state, alpha from 0.01, last stage until the task's success)", metric: success_rate, comparable: false,
