@@ -10,6 +10,7 @@ the official seeds at N frames: their mean, with the 95% CI of that mean as its 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import pandas as pd
 from omegaconf import OmegaConf
@@ -236,18 +237,29 @@ def last_stage_held(final: dict) -> float:
     return float(final[max(stages, key=lambda key: int(key.split("_")[1]))])
 
 
-def shortfall_cause(final: dict, met_at: float) -> str:
+def check_ends_episodes(run_dir) -> bool:
+    """Whether the last stage's check ended a PSL run's episodes where it held (its config's
+    `psl.end_at_last_stage` and not `psl.last_stage_until_success`; with either set the stage
+    ran on past a check that held without the task's success). The env's defaults where the
+    record has no config."""
+    path = Path(run_dir) / "config.yaml"
+    psl = OmegaConf.load(path).task.get("psl", {}) if path.is_file() else {}
+    return (bool(psl.get("end_at_last_stage", True))
+            and not bool(psl.get("last_stage_until_success", False)))
+
+
+def shortfall_cause(final: dict, met_at: float, check_ends: bool = True) -> str:
     """Why a PSL run's final evaluation fell short of `met_at` success, from its own episode
     metrics (Sequencing, termination check or learning): `met` where it did not; else
     `Sequencing` where the module failed in an episode; else `termination check` where the last
-    stage's check from vision held in more episodes than the task's own success did (each of
-    those episodes ended there, as a failure); else `learning`."""
+    stage's check from vision held in more episodes than the task's own success did and
+    (`check_ends`) each of those episodes ended there, as a failure; else `learning`."""
     success = float(final.get("success_rate", float("nan")))
     if success >= met_at:
         return "met"
     if float(final.get("seq_failed", 0.0)) > 0:
         return "Sequencing"
-    if last_stage_held(final) > success:
+    if check_ends and last_stage_held(final) > success:
         return "termination check"
     return "learning"
 
@@ -272,5 +284,6 @@ def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
                          "success_rate": float(final.get("success_rate", float("nan"))),
                          "last_stage_held": last_stage_held(final),
                          "seq_failed": float(final.get("seq_failed", 0.0)),
-                         "cause": shortfall_cause(final, met_at)})
+                         "cause": shortfall_cause(final, met_at,
+                                                  check_ends_episodes(run.run_dir))})
     return pd.DataFrame(rows, columns=SHORTFALL_COLUMNS)

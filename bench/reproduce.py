@@ -134,8 +134,9 @@ def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) 
               + (f" ({counts})" if counts else "") + ". A run's cause, from its final "
               "evaluation's episodes: `Sequencing` where the module failed in one; else "
               "`termination check` where the last stage's check from vision held in more "
-              "episodes than the task's own success (each such episode ended there, a failure); "
-              "else `learning`."), "",
+              "episodes than the task's own success and the run ended its episodes at that "
+              "check (each such episode a failure; with `psl.last_stage_until_success` or "
+              "`psl.end_at_last_stage=false` the stage ran on); else `learning`."), "",
              ("| task | learner | seed | success | last stage's check held | Sequencing failed "
               "| cause |"), "|---|---|---|---|---|---|---|"]
     for r in short.sort_values(["task", "label", "seed"]).itertuples():

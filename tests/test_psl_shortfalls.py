@@ -4,7 +4,7 @@ succeeded in, or else the learner; and the tasks a PSL row meets are counted by 
 seeds."""
 import pandas as pd
 
-from bench.reference import shortfall_cause, shortfalls
+from bench.reference import check_ends_episodes, shortfall_cause, shortfalls
 from bench.reproduce import shortfalls_markdown
 
 
@@ -25,6 +25,22 @@ def test_each_cause_from_a_final_evaluation():
     # a multi-stage plan: its last stage's check, not the earlier ones
     assert shortfall_cause(final(0.0, 0.0, stages=3), 0.9) == "learning"
     assert shortfall_cause(final(0.2, 0.6, stages=3), 0.9) == "termination check"
+    # the stage ran on past its check (until the task's success or its horizon): not the check's
+    assert shortfall_cause(final(0.0, 1.0), 0.9, check_ends=False) == "learning"
+
+
+def test_a_run_ends_its_episodes_at_the_check_unless_its_config_runs_the_stage_on(tmp_path):
+    def record(name, psl):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "config.yaml").write_text(
+            "task:\n  psl:\n" + "".join(f"    {k}: {v}\n" for k, v in psl.items()))
+        return tmp_path / name
+    assert check_ends_episodes(record("plain", {"end_at_last_stage": "true",
+                                                "last_stage_until_success": "false"}))
+    assert not check_ends_episodes(record("until", {"end_at_last_stage": "true",
+                                                    "last_stage_until_success": "true"}))
+    assert not check_ends_episodes(record("horizon", {"end_at_last_stage": "false"}))
+    assert check_ends_episodes(tmp_path / "no_record")   # the env's defaults
 
 
 def runs_frame(rows):
