@@ -43,7 +43,8 @@ sweeps:
   # (or the stage's horizon): from 0.01 their stage checks held before Kitchen counted the
   # success (the knob's estimated turn, the kettle's estimated push), which ended those
   # episodes as failures, in 4 of K-Burner's 27 evaluations (seed 2's final one among them)
-  # and 1 of K-Kettle seed 0's 9
+  # and in K-Kettle seeds 1 and 2's final ones. Run on until the success, both end at 1.0,
+  # 0.0, 0.0 (seeds 0-2): the learner's policy comes and goes, with no false hold to end it
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
      psl.last_stage_until_success: "True", task: kitchen/top_left_burner}
   - {task.method: psl, task.obs: local_state, algo: sac, algo.alpha_init: 0.01,
