@@ -5,7 +5,9 @@ work as for any sweep), keeps the small record files of every run under
 <root>/records/<name>/<task>/<algo>/seed_<n>/, and writes <root>/tables/<name>.{csv,md} (paper
 value, ours as IQM with 95% CI over n seeds, verdict), one file per paper table where the
 experiment lists them (`table_files`), the leaderboard and the plots. Rows and verdicts come
-from `bench.reference.compare`, the same rows the leaderboard holds.
+from `bench.reference.compare`, the same rows the leaderboard holds. An experiment with
+`shortfalls_below: <success>` also lists each PSL run short of it with its cause, at the end of
+its .md and in <root>/shortfalls/<name>.csv.
 Extra overrides go to the sweep, e.g. `hydra/launcher=local` to use both cores, or `budget=smoke`.
 """
 from __future__ import annotations
@@ -189,7 +191,8 @@ def main(argv=None) -> int:
     text = to_markdown(table, name)
     if (met_at := experiment_config(name).get("shortfalls_below")) is not None:
         short = shortfalls(runs, name, experiment_tables()[name], float(met_at))
-        atomic_write(tables_dir / f"{name}_shortfalls.csv", short.to_csv(index=False))
+        # beside tables/, whose CSVs are all bench.reference.compare rows (the leaderboard's)
+        atomic_write(args.root / "shortfalls" / f"{name}.csv", short.to_csv(index=False))
         text += shortfalls_markdown(table, short, float(met_at))
     atomic_write(tables_dir / f"{name}.csv", table.to_csv(index=False))
     atomic_write(tables_dir / f"{name}.md", text)
