@@ -25,6 +25,7 @@ import tasks  # noqa: F401
 # isort: split
 import ctypes
 import ctypes.util
+import functools
 import importlib
 import math
 import platform
@@ -121,19 +122,24 @@ def native_bf16(device: torch.device) -> bool:
         return False
 
 
+@functools.cache
 def retain_freed_memory() -> None:
     """Make this process's malloc (glibc's) keep freed memory for the next allocation, as jemalloc
     and tcmalloc do (PyTorch's CPU tuning guide recommends them for this). By default glibc maps
-    each large block afresh and hands freed heap tops back to the kernel, so a learner's large
-    tensors come back as new zero-filled pages every update: a DrQ-v2 update at batch 256 took
-    ~50k page faults and 0.43-0.63 s, against ~70 and 0.39 s with them kept. The arithmetic is
-    the same. Elsewhere (no glibc) it does nothing."""
-    libc_path = ctypes.util.find_library("c")
-    libc = ctypes.CDLL(libc_path) if libc_path else None
-    if libc is None or not hasattr(libc, "mallopt") or platform.libc_ver()[0] != "glibc":
+    blocks past its dynamic mmap threshold (at most 32 MiB) afresh and hands freed heap tops back
+    to the kernel, so a learner's large tensors come back as new zero-filled pages every update: a
+    DrQ-v2 update at batch 256 took ~50k page faults and 0.43-0.63 s, against ~70 and 0.39 s with
+    them kept. The arithmetic is the same. Elsewhere (no glibc) it does nothing."""
+    if platform.libc_ver()[0] != "glibc":
+        return
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+    except OSError:
         return
     m_trim_threshold, m_mmap_threshold = -1, -3   # malloc.h
-    libc.mallopt(m_mmap_threshold, 1 << 30)    # blocks up to 1 GiB from the heap, reused
+    # blocks up to 1 GiB from the heap, reused; glibc before 2.35 refuses more than 32 MiB
+    if not (libc.mallopt(m_mmap_threshold, 1 << 30) or libc.mallopt(m_mmap_threshold, 32 << 20)):
+        return   # a fixed trim threshold alone would pin the mmap threshold at 128 KiB: worse
     libc.mallopt(m_trim_threshold, 1 << 30)    # freed memory back to the kernel past 1 GiB only
 
 

@@ -302,6 +302,7 @@ def _fill_replay(transitions: int, episode_steps: int, updates: int, directory: 
     import algos
     import tasks
     torch.set_num_threads(1)
+    algos.retain_freed_memory()   # as a training run does: its peak RSS is the one to bound
     chunk = 250
     seed_frames = max(0, transitions - (updates - 1) * chunk)
     cfg = compose_config("task=dmc/cartpole_swingup", "task.obs=fixed", "task.action_repeat=1",

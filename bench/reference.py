@@ -243,7 +243,8 @@ def check_ends_episodes(run_dir) -> bool:
     ran on past a check that held without the task's success). The env's defaults where the
     record has no config."""
     path = Path(run_dir) / "config.yaml"
-    psl = OmegaConf.load(path).task.get("psl", {}) if path.is_file() else {}
+    record = OmegaConf.load(path) if path.is_file() else {}
+    psl = (record.get("task") or {}).get("psl") or {}
     return (bool(psl.get("end_at_last_stage", True))
             and not bool(psl.get("last_stage_until_success", False)))
 

@@ -186,18 +186,17 @@ def main(argv=None) -> int:
             return 2
         # nothing run yet (a GPU experiment): its table says so, row by row
         print(f"{name}: no records under {records_dir}; every row is not_run", file=sys.stderr)
-    table = experiment_table(name, runs)
+    table, specs = experiment_table(name, runs), experiment_tables()[name]
     tables_dir = args.root / "tables"
     text = to_markdown(table, name)
     if (met_at := experiment_config(name).get("shortfalls_below")) is not None:
-        short = shortfalls(runs, name, experiment_tables()[name], float(met_at))
+        short = shortfalls(runs, name, specs, float(met_at))
         # beside tables/, whose CSVs are all bench.reference.compare rows (the leaderboard's)
         atomic_write(args.root / "shortfalls" / f"{name}.csv", short.to_csv(index=False))
         text += shortfalls_markdown(table, short, float(met_at))
     atomic_write(tables_dir / f"{name}.csv", table.to_csv(index=False))
     atomic_write(tables_dir / f"{name}.md", text)
     print(text)
-    specs = experiment_tables()[name]
     for file, paper_tables in experiment_table_files(name).items():
         part = table[[paper_table_of(spec) in paper_tables for spec in specs]]
         atomic_write(tables_dir / f"{file}.csv", part.to_csv(index=False))

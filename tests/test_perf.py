@@ -1,10 +1,13 @@
 """bench.perf --quick writes its table: every check, both rates, ratio and target per row; ours is
 measured through the seams, and the simulators are bench/baselines.py's alone."""
 import ast
+import platform
+import resource
 
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 
 from tests.conftest import ROOT, run_cli
 
@@ -61,3 +64,16 @@ def test_a_limit_is_met_at_or_under_it_and_a_rate_at_or_over_its_target():
     rows += [Row("P1", "ur10", "reach", "state", "raw", 100.0, "ours", rate, "steps/s")
              for rate in (95.0, 80.0)]
     assert to_frame(rows).met.tolist() == [True, True, False, True, False]
+
+
+@pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc's malloc only")
+def test_a_freed_large_block_is_reused_not_faulted_in_again():
+    """After algos.retain_freed_memory (each training run and bench.perf call it) a 256 MiB block
+    freed and asked for again comes back from the heap. glibc's default maps it afresh: 65k page
+    faults (128 with transparent huge pages), against 0 here."""
+    import algos
+    algos.retain_freed_memory()
+    torch.ones(1 << 26)   # 256 MiB of float32, freed at once
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    torch.ones(1 << 26)
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before < 32

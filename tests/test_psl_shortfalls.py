@@ -41,6 +41,17 @@ def test_a_run_ends_its_episodes_at_the_check_unless_its_config_runs_the_stage_o
                                                     "last_stage_until_success": "true"}))
     assert not check_ends_episodes(record("horizon", {"end_at_last_stage": "false"}))
     assert check_ends_episodes(tmp_path / "no_record")   # the env's defaults
+    (tmp_path / "no_psl").mkdir()
+    (tmp_path / "no_psl" / "config.yaml").write_text("task:\n  name: lift\n")
+    assert check_ends_episodes(tmp_path / "no_psl")
+
+
+def test_a_check_held_in_a_run_whose_stage_ran_on_is_the_learners_shortfall(tmp_path):
+    (tmp_path / "config.yaml").write_text("task:\n  psl:\n    last_stage_until_success: true\n")
+    runs = runs_frame([("kitchen/kettle", "v", 0, "completed", final(0.0, 1.0))])
+    runs["run_dir"] = str(tmp_path)
+    spec = {"task": "kitchen/kettle", "algo": "sac", "variant": "v", "metric": "success_rate"}
+    assert list(shortfalls(runs, "x", [spec], 0.9).cause) == ["learning"]
 
 
 def runs_frame(rows):
