@@ -3,8 +3,9 @@
 # 0.97, RS-NutAssembly 0.96, RS-CanBread 0.90, RS-CerealMilk 0.85, K-MS-3 1.0, K-MS-4 0.67, K-MS-5
 # 0.67), PSL vs E2E, at budget=cpu: PSL with SAC on its local state (`PSL (SAC, local state)`)
 # and E2E with SAC on the task's state, 20k agent steps (the suites' cpu budget), 3 seeds (48
-# runs: ~10 min each on one core at SAC's ~40 updates/s, ~4 h with both cores). The pixel
-# version is psl_multi_stage_paper. Run it with
+# runs; measured on one core, a PSL run takes 16-19 min on robosuite and 22-26 min on Kitchen, an
+# E2E run 7 min on K-MS-3: ~6 h with both cores). The pixel version is psl_multi_stage_paper.
+# Run it with
 #   python -m bench.reproduce experiment=psl_multi_stage hydra/launcher=local
 defaults:
   - override /budget: cpu
