@@ -280,11 +280,14 @@ def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
             if "stages_completed" not in final or run.run_dir in seen:
                 continue
             seen.add(run.run_dir)
+            cause = shortfall_cause(final, met_at)
+            # the record's config (~0.1 s to load) only where it can change the cause
+            if cause == "termination check" and not check_ends_episodes(run.run_dir):
+                cause = shortfall_cause(final, met_at, check_ends=False)
             rows.append({"task": run.task, "label": spec.get("label", run.algo),
                          "variant": run.variant, "seed": int(run.seed),
                          "success_rate": float(final.get("success_rate", float("nan"))),
                          "last_stage_held": last_stage_held(final),
                          "seq_failed": float(final.get("seq_failed", 0.0)),
-                         "cause": shortfall_cause(final, met_at,
-                                                  check_ends_episodes(run.run_dir))})
+                         "cause": cause})
     return pd.DataFrame(rows, columns=SHORTFALL_COLUMNS)
