@@ -1,6 +1,6 @@
 """python -m bench.replay_rss [--transitions N] [--dir DIR]
 
-The memory a DrQ-v2 / PSL pixel replay costs the process: fills `algos.drqv2.FrameReplay` with N
+The memory a DrQ-v2 / PSL pixel replay costs the process: fills `algos.replay.FrameReplay` with N
 transitions of 3x84x84 frames (PSL's buffer is 750k), samples 200 batches of 256, and prints the
 process's peak and current resident set, the fill and sample times and the bytes on disk. The
 replay is written under DIR (default: a temporary folder in the working directory; ~21 KB per
@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from algos.drqv2 import FrameReplay
+from algos.replay import FrameReplay
 from bench.config import ToolParser
 
 EPISODE = 500   # frames per episode written (a Meta-World episode's length)

@@ -4,7 +4,8 @@ import pytest
 import torch
 import torch.nn.functional as F
 
-from algos.drqv2 import FrameReplay, random_shift, stddev_schedule, truncated_normal_sample
+from algos.drqv2 import random_shift, stddev_schedule, truncated_normal_sample
+from algos.replay import FrameReplay
 
 
 def test_random_shift_keeps_shape_and_moves_at_most_pad_pixels():
