@@ -23,6 +23,7 @@ from bench.stats import (
     left_out_before_arrival_rule,
     one_variant,
     printed_spread_interval,
+    read_table,
     runs_for_row,
     table_row_values,
     variant_text,
@@ -225,7 +226,7 @@ def compare(runs: pd.DataFrame, spec: dict, table: pd.DataFrame) -> dict:
 
 # --- PSL shortfalls --------------------------------------------------------------------------
 SHORTFALL_COLUMNS = ["task", "label", "variant", "seed", "success_rate", "last_stage_held",
-                     "seq_failed", "cause"]
+                     "seq_failed", "cause", "best_success", "evals_met", "evals"]
 
 
 def last_stage_held(final: dict) -> float:
@@ -235,6 +236,17 @@ def last_stage_held(final: dict) -> float:
     if not stages:
         return float("nan")
     return float(final[max(stages, key=lambda key: int(key.split("_")[1]))])
+
+
+def success_history(run_dir, met_at: float) -> tuple[float, int, int]:
+    """A run's best evaluation success, how many of its evaluations reached `met_at` and how many
+    it had (NaN, 0, 0 without a readable eval.csv): a learner that got there and lost it is a
+    different shortfall from one that never got there, though the final evaluation reads alike."""
+    table = read_table(Path(run_dir) / "eval.csv")
+    if table is None or "success_rate" not in table or table.success_rate.isna().all():
+        return float("nan"), 0, 0
+    success = table.success_rate.dropna()
+    return float(success.max()), int((success >= met_at).sum()), len(success)
 
 
 def check_ends_episodes(run_dir) -> bool:
@@ -268,8 +280,9 @@ def shortfall_cause(final: dict, met_at: float, check_ends: bool = True) -> str:
 def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
                met_at: float) -> pd.DataFrame:
     """One row per completed PSL run behind the experiment's final success rows: its success, how
-    often its last stage's check held, its Sequencing failures and `shortfall_cause`. E2E runs
-    (no stages) are not PSL's shortfalls and are left out."""
+    often its last stage's check held, its Sequencing failures, `shortfall_cause` and its
+    evaluations' history (`success_history`). E2E runs (no stages) are not PSL's shortfalls and
+    are left out."""
     rows, seen = [], set()
     for spec in specs:
         if spec["metric"] != "success_rate" or "reach" in spec:
@@ -290,4 +303,6 @@ def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
                          "last_stage_held": last_stage_held(final),
                          "seq_failed": float(final.get("seq_failed", 0.0)),
                          "cause": cause})
+            rows[-1].update(zip(("best_success", "evals_met", "evals"),
+                                success_history(run.run_dir, met_at)))
     return pd.DataFrame(rows, columns=SHORTFALL_COLUMNS)

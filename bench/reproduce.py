@@ -129,6 +129,8 @@ def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) 
     short = runs[runs.cause != "met"]
     counts = ", ".join(f"{cause} {n}" for cause, n in sorted(
         short.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
+    learning = short[short.cause == "learning"]
+    lost = int((learning.evals_met > 0).sum())
     lines = ["", f"## PSL's shortfalls at the final evaluation (success < {met_at:g})", "",
              (f"Tasks where a PSL row's IQM is >= {met_at:g} over >= 3 seeds: {len(met)} of "
               f"{psl.task.nunique()}" + (f" ({', '.join(met)})" if met else "") + ". "
@@ -138,12 +140,17 @@ def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) 
               "`termination check` where the last stage's check from vision held in more "
               "episodes than the task's own success and the run ended its episodes at that "
               "check (each such episode a failure; with `psl.last_stage_until_success` or "
-              "`psl.end_at_last_stage=false` the stage ran on); else `learning`."), "",
+              "`psl.end_at_last_stage=false` the stage ran on); else `learning`"
+              + (f". Of the {len(learning)} `learning` shortfalls, {lost} reached it in an "
+                 "earlier evaluation and lost it by the final one" if len(learning) else "")
+              + "."), "",
              ("| task | learner | seed | success | last stage's check held | Sequencing failed "
-              "| cause |"), "|---|---|---|---|---|---|---|"]
+              f"| cause | best evaluation | evaluations >= {met_at:g} |"),
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in short.sort_values(["task", "label", "seed"]).itertuples():
         lines.append(f"| {r.task} | {r.label} | {r.seed} | {_number(r.success_rate)} "
-                     f"| {_number(r.last_stage_held)} | {_number(r.seq_failed)} | {r.cause} |")
+                     f"| {_number(r.last_stage_held)} | {_number(r.seq_failed)} | {r.cause} "
+                     f"| {_number(r.best_success)} | {r.evals_met} of {r.evals} |")
     return "\n".join(lines) + "\n"
 
 

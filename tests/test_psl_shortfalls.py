@@ -93,3 +93,28 @@ def test_shortfalls_list_psl_runs_only_with_their_causes_and_count_the_tasks_met
     assert ("| kitchen/kettle | PSL (SAC, local state) | 0 | 0.00 | 1.00 | 0.00 "
             "| termination check |") in text
     assert "| 1 | 1.00" not in text   # the run that met it is counted, not listed
+
+
+def test_a_learning_shortfall_says_whether_an_earlier_evaluation_reached_the_bar(tmp_path):
+    """Two runs ending at 0.0 alike: one that succeeded in two earlier evaluations (the policy
+    came and went) and one that never did; a run without a readable eval.csv has no history."""
+    psl = "task.method=psl,task.obs=local_state"
+    runs = runs_frame([("kitchen/light_switch", psl, seed, "completed", final(0.0, 0.0))
+                       for seed in range(3)])
+    for seed, curve in ((0, [0.0, 1.0, 0.9, 0.0]), (1, [0.0, 0.2, 0.0])):
+        (tmp_path / f"s{seed}").mkdir()
+        pd.DataFrame({"frames": range(len(curve)), "env_steps": range(len(curve)),
+                      "success_rate": curve}).to_csv(tmp_path / f"s{seed}" / "eval.csv",
+                                                     index=False)
+    runs["run_dir"] = [str(tmp_path / "s0"), str(tmp_path / "s1"), str(tmp_path / "none")]
+    spec = {"task": "kitchen/light_switch", "algo": "sac", "variant": psl,
+            "label": "PSL (SAC, local state)", "metric": "success_rate"}
+    short = shortfalls(runs, "x", [spec], 0.9).sort_values("seed")
+    assert list(short.cause) == ["learning"] * 3
+    assert list(short.best_success[:2]) == [1.0, 0.2] and pd.isna(short.best_success.iloc[2])
+    assert list(short.evals_met) == [2, 0, 0] and list(short.evals) == [4, 3, 0]
+    table = pd.DataFrame([{"task": "kitchen/light_switch", "label": "PSL (SAC, local state)",
+                           "metric": "success_rate", "n_seeds": 3, "iqm": 0.0}])
+    text = shortfalls_markdown(table, short, 0.9)
+    assert "Of the 3 `learning` shortfalls, 1 reached it in an earlier evaluation" in text
+    assert "| learning | 1.00 | 2 of 4 |" in text and "| learning | 0.20 | 0 of 3 |" in text

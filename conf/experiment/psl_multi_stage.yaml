@@ -7,6 +7,12 @@
 # E2E run 7 min on K-MS-3: ~6 h with both cores). The pixel version is psl_multi_stage_paper.
 # Run it with
 #   python -m bench.reproduce experiment=psl_multi_stage hydra/launcher=local
+# What the runs show: PSL (SAC, local state) completes no stage of the 8 tasks on seed 0. On K-MS-3
+# the final policy pushes the kettle to Kitchen's own success in 10 of 10 episodes (return 1.0),
+# but the push check from vision (the kettle moved forward by the success's distance, §D.3.1) does
+# not hold within the stage's 25 steps, so the plan goes no further; in single-stage K-Kettle the
+# same check held before Kitchen's success. The check and Kitchen's 7-dof pose distance disagree
+# both ways (not changed: it moves every Kitchen kettle record).
 defaults:
   - override /budget: cpu
 

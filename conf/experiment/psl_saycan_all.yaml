@@ -9,6 +9,12 @@
 # Only Table C.2 prints SayCan numbers (MW-BinPick 1.0, MW-Assembly 0.5 ± .08, MW-Hammer 1.0).
 # Run it with
 #   python -m bench.reproduce experiment=psl_saycan_all hydra/launcher=local
+# What it shows: 10 of 10 episodes on robosuite Lift, PickPlaceCan, OS-Lift and OS-Push, 9 on
+# PickPlaceCanBread, 8 PickPlaceBread, 7 MW-BinPick, 4 PickPlaceMilk. The pick-and-place scenes
+# are seen from agentview and birdview (their arena has no sideview), and bin 1, at the edge of the
+# Panda's gripper-down reach, is placed into 9 cm nearer the robot than its centre (`reach_in` in
+# conf/psl/plans/robosuite.yaml). On robosuite Door the Sequencing reaches the handle (the hand
+# turned 90 degrees, `grasp_yaws`) but the skills do not open the door.
 defaults:
   - override /budget: cpu
 

@@ -9,6 +9,28 @@
 # views at every learner step for the stage check and the local state, ~50 ms each under
 # llvmpipe. The pixel version is psl_single_stage_paper. Run it with
 #   python -m bench.reproduce experiment=psl_single_stage hydra/launcher=local
+# What the runs show (the table has every number, and ends with each shortfall's cause):
+# - K-Slide is 1.0 on 3 of 3 seeds (first at >= 0.9 after 608, 619 and 850 trials; E2E 0.0).
+# - SAC's temperature from 0.01 instead of SB3's 1.0 (an entropy bonus of ~1 is ten times these
+#   suites' reward a step) lets the Kitchen learner find its sparse reward: K-Light, K-Burner and
+#   K-Kettle succeed in some evaluation on 3 of 3 seeds (first by 7.5k-20k), but the policy comes
+#   and goes, and a final evaluation (10 episodes from nearly the same start, the policy's mean) is
+#   one draw of it: K-Light ends 0.0, 0.0, 1.0, K-Burner 0.0 x3, K-Kettle 1.0, 0.0, 0.0,
+#   K-Microwave 0.0 x3 (never in an evaluation).
+# - K-Kettle's seeds 1-2 and K-Burner's seed 2 end where the kettle's push or the knob's turn,
+#   seen from vision, held before Kitchen counted the success. Run on until the task's success
+#   (psl.last_stage_until_success) both end 1.0, 0.0, 0.0 again (K-Kettle succeeds in 3-4 of its 9
+#   evaluations on each seed, K-Burner in 3, 0 and 2): the false holds are gone, the come and go
+#   remains.
+# - With LayerNorm critics and the last stage run to its horizon RS-Lift ends 0.6, 0.5, 0.0 and
+#   OS-Push 0.6, 0.7, 0.0; RS-Door 0.0 (2 seeds), OS-Lift 0.0 (1). OS-Assembly ends 1.0 on 2 of 3
+#   seeds though its place check held in none of those episodes (stricter than the suite's
+#   success: each ran its 25 steps and the success counted).
+# - Each stage check takes its threshold from its suite's success condition, per object in
+#   conf/psl/plans/ (the generic 0.3 rad, 5 cm and 2 cm lift had ended Kitchen, Obstructed and
+#   Disassemble episodes before the suite counted the stage). The kettle's push counts only forward
+#   (§D.3.1), a knob's turn is its bar's principal axis, OS-Assembly's empty hole is seen by its
+#   floor.
 defaults:
   - override /budget: cpu
 

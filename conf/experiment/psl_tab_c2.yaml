@@ -9,6 +9,34 @@
 # 50 actions a stage). On one core here a PSL run takes 12-33 min, 13-35 min at 2 control steps.
 # Run it with
 #   python -m bench.reproduce experiment=psl_tab_c2 hydra/launcher=local
+# What the runs show (the table has every number):
+# - At §D.3.2's 25 actions a stage of one control step: Assembly 0.0 on 3 seeds (no grasp
+#   confirmed from vision), Hammer 0.8, 0.6, 0.0 (seed 2 grasps in 10 of 10 but drives no nail
+#   home); with 50 such actions a stage Assembly 0.0 on 3 (one seed solved 10 of 10 at 15k
+#   learner steps and lost it).
+# - At the official code's Meta-World episode (2 control steps an action, 50 a stage) Hammer
+#   succeeds in 3, 7 and 10 of 10 final episodes (peaks 0.8, 0.7, 1.0), Assembly grasps in 10 of
+#   10 but places in 0-1. Assembly at 60k actions grasps in 10 of 10 from 17.5k to 40k, loses the
+#   grasp by 45k and ends at 0.0.
+# - Why Assembly's place fails (seed 0's final policy, 3 episodes): after the grasp and the
+#   Sequencing move the wrench's ring hangs 0.1 cm from the peg's axis, 3.4 cm above its top, and
+#   straight down succeeds in 4-7 actions (scripted, 3 of 3 seeds), but the policy carries the
+#   wrench up and away (+34-43 cm in x): Meta-World pays 8.7-9.0 an action for the first steps up,
+#   3.7-4.4 for the three down before 20 at success. With the fixed-length episode (the last stage
+#   runs on, a success paying 20 an action while it lasts) 0.0 on 3 seeds, and with rewards x0.1
+#   (the critic's loss had gone from ~5 to 100-750 after the first successes) 0.0 on 3.
+# - The place check from vision held in 9 of 10 episodes that had not succeeded (fixed length,
+#   seed 0, 10k): it asks for the wrench's points' mean within 5 cm of the peg's, where Meta-World
+#   wants the ring within 2 cm of the peg's axis and below its top (not changed: it moves every
+#   Assembly record).
+# - Hammer's push stage ends at Meta-World's own 9 cm of nail travel, seen at the nail's rear face
+#   (§D.3.1 takes thresholds from the success condition): at the generic 5 cm of its points' mean
+#   the stage ended the episode with the nail ~7 cm in (3 seeds: 0.2, 0.1, 0.6). Sequencing plans
+#   from the arm's joints taken inside their limits (a learned grasp leaves the Sawyer 4-7 mrad
+#   past a soft stop, where planning failed in 3-4 of 10 episodes).
+# - SayCan-style skills: 0.64-0.80 on BinPick (the paper 1.0); Assembly's grasp but never the
+#   place (its skill library cannot put the wrench on the peg: 0.0, the paper 0.5); Hammer's grasp,
+#   the nail home in 4-16% of episodes (the paper 1.0).
 defaults:
   - override /budget: cpu
 
