@@ -281,11 +281,12 @@ def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
                met_at: float) -> pd.DataFrame:
     """One row per completed PSL run behind the experiment's final success rows: its success, how
     often its last stage's check held, its Sequencing failures, `shortfall_cause` and its
-    evaluations' history (`success_history`). E2E runs (no stages) are not PSL's shortfalls and
-    are left out."""
+    evaluations' history (`success_history`). Only rows labelled PSL: E2E runs (no stages) and
+    the SayCan-style skills (nothing learned) are not PSL's shortfalls."""
     rows, seen = [], set()
     for spec in specs:
-        if spec["metric"] != "success_rate" or "reach" in spec:
+        if (spec["metric"] != "success_rate" or "reach" in spec
+                or not spec.get("label", "").startswith("PSL")):
             continue
         mine = runs_for_row(runs_of(runs, experiment, spec), spec)
         for run in mine[mine.status == "completed"].itertuples():

@@ -50,7 +50,8 @@ def test_a_check_held_in_a_run_whose_stage_ran_on_is_the_learners_shortfall(tmp_
     (tmp_path / "config.yaml").write_text("task:\n  psl:\n    last_stage_until_success: true\n")
     runs = runs_frame([("kitchen/kettle", "v", 0, "completed", final(0.0, 1.0))])
     runs["run_dir"] = str(tmp_path)
-    spec = {"task": "kitchen/kettle", "algo": "sac", "variant": "v", "metric": "success_rate"}
+    spec = {"task": "kitchen/kettle", "algo": "sac", "variant": "v", "metric": "success_rate",
+            "label": "PSL (SAC, local state)"}
     assert list(shortfalls(runs, "x", [spec], 0.9).cause) == ["learning"]
 
 
@@ -69,11 +70,14 @@ def test_shortfalls_list_psl_runs_only_with_their_causes_and_count_the_tasks_met
         ("kitchen/kettle", psl, 2, "failed", {}),                          # no final evaluation
         ("kitchen/kettle", "", 0, "completed", {"success_rate": 0.0}),     # E2E: not PSL's
         ("kitchen/slide_cabinet", psl, 0, "completed", final(0.0, 0.0, seq_failed=0.1)),
+        ("kitchen/slide_cabinet", "skills", 0, "completed", final(0.0, 0.0)),   # SayCan: not PSL's
     ])
     specs = [{"task": t, "algo": "sac", "variant": v, "label": label, "metric": "success_rate"}
              for t in ("kitchen/kettle", "kitchen/slide_cabinet")
              for v, label in ((psl, "PSL (SAC, local state)"), ("", "E2E (SAC, state)"))]
     specs.append({**specs[0], "reach": "converged", "x": "episodes"})   # not a final-success row
+    specs.append({"task": "kitchen/slide_cabinet", "algo": "sac", "variant": "skills",
+                  "label": "SayCan", "metric": "success_rate"})
     short = shortfalls(runs, "x", specs, 0.9)
     assert sorted(zip(short.task, short.seed, short.cause)) == [
         ("kitchen/kettle", 0, "termination check"), ("kitchen/kettle", 1, "met"),

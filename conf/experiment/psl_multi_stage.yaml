@@ -17,6 +17,9 @@ defaults:
   - override /budget: cpu
 
 name: psl_multi_stage
+# the issue's bar (success >= 0.9): the table's last section names each PSL run's shortfall
+# with its cause (bench.reproduce)
+shortfalls_below: 0.9
 budget:
   eval_episodes: 10
 

@@ -41,6 +41,9 @@ defaults:
   - override /budget: cpu
 
 name: psl_tab_c2
+# the issue's bar (success >= 0.9): the table's last section names each PSL run's shortfall
+# with its cause (bench.reproduce)
+shortfalls_below: 0.9
 budget:
   total_steps: 20000        # agent steps (the Meta-World tasks' cpu budget); PSL's are learner steps
   eval_every: 2500
