@@ -238,15 +238,17 @@ def last_stage_held(final: dict) -> float:
     return float(final[max(stages, key=lambda key: int(key.split("_")[1]))])
 
 
-def success_history(run_dir, met_at: float) -> tuple[float, int, int]:
+def success_history(run_dir, met_at: float) -> tuple[float, float, float]:
     """A run's best evaluation success, how many of its evaluations reached `met_at` and how many
-    it had (NaN, 0, 0 without a readable eval.csv): a learner that got there and lost it is a
-    different shortfall from one that never got there, though the final evaluation reads alike."""
+    it had (NaN for each without a readable eval.csv with successes): a learner that got there
+    and lost it is a different shortfall from one that never got there, though the final
+    evaluation reads alike."""
     table = read_table(Path(run_dir) / "eval.csv")
-    if table is None or "success_rate" not in table or table.success_rate.isna().all():
-        return float("nan"), 0, 0
-    success = table.success_rate.dropna()
-    return float(success.max()), int((success >= met_at).sum()), len(success)
+    success = (table.success_rate.dropna() if table is not None and "success_rate" in table
+               else pd.Series(dtype=float))
+    if success.empty:
+        return float("nan"), float("nan"), float("nan")
+    return float(success.max()), float((success >= met_at).sum()), float(len(success))
 
 
 def check_ends_episodes(run_dir) -> bool:
@@ -285,8 +287,8 @@ def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
     the SayCan-style skills (nothing learned) are not PSL's shortfalls."""
     rows, seen = [], set()
     for spec in specs:
-        if (spec["metric"] != "success_rate" or "reach" in spec
-                or not spec.get("label", "").startswith("PSL")):
+        label = str(spec.get("label") or "")
+        if spec["metric"] != "success_rate" or "reach" in spec or not label.startswith("PSL"):
             continue
         mine = runs_for_row(runs_of(runs, experiment, spec), spec)
         for run in mine[mine.status == "completed"].itertuples():
@@ -298,12 +300,12 @@ def shortfalls(runs: pd.DataFrame, experiment: str, specs: list[dict],
             # the record's config (~0.1 s to load) only where it can change the cause
             if cause == "termination check" and not check_ends_episodes(run.run_dir):
                 cause = shortfall_cause(final, met_at, check_ends=False)
-            rows.append({"task": run.task, "label": spec.get("label", run.algo),
+            rows.append({"task": run.task, "label": label,
                          "variant": run.variant, "seed": int(run.seed),
                          "success_rate": float(final.get("success_rate", float("nan"))),
                          "last_stage_held": last_stage_held(final),
                          "seq_failed": float(final.get("seq_failed", 0.0)),
-                         "cause": cause})
-            rows[-1].update(zip(("best_success", "evals_met", "evals"),
-                                success_history(run.run_dir, met_at)))
+                         "cause": cause,
+                         **dict(zip(("best_success", "evals_met", "evals"),
+                                    success_history(run.run_dir, met_at)))})
     return pd.DataFrame(rows, columns=SHORTFALL_COLUMNS)

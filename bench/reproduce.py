@@ -6,8 +6,9 @@ work as for any sweep), keeps the small record files of every run under
 value, ours as IQM with 95% CI over n seeds, verdict), one file per paper table where the
 experiment lists them (`table_files`), the leaderboard and the plots. Rows and verdicts come
 from `bench.reference.compare`, the same rows the leaderboard holds. An experiment with
-`shortfalls_below: <success>` also lists each PSL run short of it with its cause, at the end of
-its .md and in <root>/shortfalls/<name>.csv.
+`shortfalls_below: <success>` also lists each PSL run short of it with its cause and its
+evaluations' history (best success, evaluations at the bar), at the end of its .md and in
+<root>/shortfalls/<name>.csv.
 Extra overrides go to the sweep, e.g. `hydra/launcher=local` to use both cores, or `budget=smoke`.
 """
 from __future__ import annotations
@@ -85,6 +86,10 @@ def _number(value, digits: int = 2) -> str:
     return "" if value is None or pd.isna(value) else f"{value:.{digits}f}"
 
 
+def _of(part, whole) -> str:
+    return "–" if pd.isna(whole) else f"{part:.0f} of {whole:.0f}"   # no eval.csv: no history
+
+
 def _steps(value) -> str:
     if value is None or pd.isna(value):
         return "–"   # not run, or the paper does not say
@@ -123,14 +128,17 @@ def to_markdown(table: pd.DataFrame, name: str, experiment: str | None = None) -
 def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) -> str:
     """The section under a PSL experiment's table (`shortfalls_below: <success>` in its config):
     how many tasks a PSL row meets `met_at` on, and each completed PSL run short of it with the
-    cause its own episodes show (`bench.reference.shortfall_cause`)."""
+    cause its own episodes show (`bench.reference.shortfall_cause`) and whether an earlier
+    evaluation had reached `met_at` (`bench.reference.success_history`)."""
     psl = table[(table.metric == "success_rate") & table.label.str.startswith("PSL")]
     met = sorted(set(psl[(psl.n_seeds >= 3) & (psl.iqm >= met_at)].task))
     short = runs[runs.cause != "met"]
     counts = ", ".join(f"{cause} {n}" for cause, n in sorted(
         short.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
-    learning = short[short.cause == "learning"]
-    lost = int((learning.evals_met > 0).sum())
+    # reached the bar in an evaluation and lost it by the final one (a final success is known)
+    lost = short[(short.evals_met > 0) & short.success_rate.notna()]
+    lost_counts = ", ".join(f"{cause} {n}" for cause, n in sorted(
+        lost.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
     lines = ["", f"## PSL's shortfalls at the final evaluation (success < {met_at:g})", "",
              (f"Tasks where a PSL row's IQM is >= {met_at:g} over >= 3 seeds: {len(met)} of "
               f"{psl.task.nunique()}" + (f" ({', '.join(met)})" if met else "") + ". "
@@ -141,16 +149,17 @@ def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) 
               "episodes than the task's own success and the run ended its episodes at that "
               "check (each such episode a failure; with `psl.last_stage_until_success` or "
               "`psl.end_at_last_stage=false` the stage ran on); else `learning`"
-              + (f". Of the {len(learning)} `learning` shortfalls, {lost} reached it in an "
-                 "earlier evaluation and lost it by the final one" if len(learning) else "")
+              + (f". Of the {len(short)} shortfalls, {len(lost)} reached success >= "
+                 f"{met_at:g} in an earlier evaluation and lost it by the final one"
+                 + (f" ({lost_counts})" if lost_counts else "") if len(short) else "")
               + "."), "",
              ("| task | learner | seed | success | last stage's check held | Sequencing failed "
-              f"| cause | best evaluation | evaluations >= {met_at:g} |"),
+              f"| cause | best evaluation's success | evaluations >= {met_at:g} |"),
              "|---|---|---|---|---|---|---|---|---|"]
     for r in short.sort_values(["task", "label", "seed"]).itertuples():
         lines.append(f"| {r.task} | {r.label} | {r.seed} | {_number(r.success_rate)} "
                      f"| {_number(r.last_stage_held)} | {_number(r.seq_failed)} | {r.cause} "
-                     f"| {_number(r.best_success)} | {r.evals_met} of {r.evals} |")
+                     f"| {_number(r.best_success)} | {_of(r.evals_met, r.evals)} |")
     return "\n".join(lines) + "\n"
 
 

@@ -56,7 +56,9 @@ def test_a_check_held_in_a_run_whose_stage_ran_on_is_the_learners_shortfall(tmp_
 
 
 def runs_frame(rows):
-    return pd.DataFrame([{"run_dir": f"r{i}", "task": task, "algo": "sac", "seed": seed,
+    # run folders that cannot exist: no eval.csv, so no history (the last test writes some)
+    return pd.DataFrame([{"run_dir": f"/nonexistent-run/r{i}", "task": task, "algo": "sac",
+                          "seed": seed,
                           "status": status, "experiment": "x", "variant": variant,
                           "final_metrics": metrics}
                          for i, (task, variant, seed, status, metrics) in enumerate(rows)])
@@ -78,6 +80,7 @@ def test_shortfalls_list_psl_runs_only_with_their_causes_and_count_the_tasks_met
     specs.append({**specs[0], "reach": "converged", "x": "episodes"})   # not a final-success row
     specs.append({"task": "kitchen/slide_cabinet", "algo": "sac", "variant": "skills",
                   "label": "SayCan", "metric": "success_rate"})
+    specs.append({**specs[-1], "label": None})   # an unlabelled row: not PSL's either
     short = shortfalls(runs, "x", specs, 0.9)
     assert sorted(zip(short.task, short.seed, short.cause)) == [
         ("kitchen/kettle", 0, "termination check"), ("kitchen/kettle", 1, "met"),
@@ -99,26 +102,37 @@ def test_shortfalls_list_psl_runs_only_with_their_causes_and_count_the_tasks_met
     assert "| 1 | 1.00" not in text   # the run that met it is counted, not listed
 
 
-def test_a_learning_shortfall_says_whether_an_earlier_evaluation_reached_the_bar(tmp_path):
-    """Two runs ending at 0.0 alike: one that succeeded in two earlier evaluations (the policy
-    came and went) and one that never did; a run without a readable eval.csv has no history."""
+def test_a_shortfall_says_whether_an_earlier_evaluation_reached_the_bar(tmp_path):
+    """Runs ending at 0.0 alike: one that succeeded in two earlier evaluations (the policy came
+    and went), one that never did, one whose check held early (a termination-check shortfall
+    that had also got there), one with a gap in its eval.csv, and runs without a history (no
+    eval.csv, or one without successes): those say so and are not counted either way."""
     psl = "task.method=psl,task.obs=local_state"
-    runs = runs_frame([("kitchen/light_switch", psl, seed, "completed", final(0.0, 0.0))
-                       for seed in range(3)])
-    for seed, curve in ((0, [0.0, 1.0, 0.9, 0.0]), (1, [0.0, 0.2, 0.0])):
-        (tmp_path / f"s{seed}").mkdir()
-        pd.DataFrame({"frames": range(len(curve)), "env_steps": range(len(curve)),
-                      "success_rate": curve}).to_csv(tmp_path / f"s{seed}" / "eval.csv",
-                                                     index=False)
-    runs["run_dir"] = [str(tmp_path / "s0"), str(tmp_path / "s1"), str(tmp_path / "none")]
+    curves = {0: [0.0, 1.0, 0.9, 0.0], 1: [0.0, 0.2, 0.0], 2: [0.0, 1.0, 0.0],
+              3: [0.0, None, 0.95, 0.5], 4: None, 5: "no successes"}
+    runs = runs_frame([("kitchen/light_switch", psl, seed, "completed",
+                        final(0.0, 1.0 if seed == 2 else 0.0)) for seed in curves])
+    for seed, curve in curves.items():
+        run = tmp_path / f"s{seed}"
+        run.mkdir()
+        if curve == "no successes":
+            pd.DataFrame({"frames": [0], "env_steps": [0]}).to_csv(run / "eval.csv", index=False)
+        elif curve is not None:
+            pd.DataFrame({"frames": range(len(curve)), "env_steps": range(len(curve)),
+                          "success_rate": curve}).to_csv(run / "eval.csv", index=False)
+    runs["run_dir"] = [str(tmp_path / f"s{seed}") for seed in curves]
     spec = {"task": "kitchen/light_switch", "algo": "sac", "variant": psl,
             "label": "PSL (SAC, local state)", "metric": "success_rate"}
     short = shortfalls(runs, "x", [spec], 0.9).sort_values("seed")
-    assert list(short.cause) == ["learning"] * 3
-    assert list(short.best_success[:2]) == [1.0, 0.2] and pd.isna(short.best_success.iloc[2])
-    assert list(short.evals_met) == [2, 0, 0] and list(short.evals) == [4, 3, 0]
+    assert list(short.cause) == ["learning", "learning", "termination check"] + ["learning"] * 3
+    assert list(short.best_success[:4]) == [1.0, 0.2, 1.0, 0.95]
+    assert list(short.evals_met[:4]) == [2, 0, 1, 1] and list(short.evals[:4]) == [4, 3, 3, 3]
+    assert short[["best_success", "evals_met", "evals"]].iloc[4:].isna().all().all()
     table = pd.DataFrame([{"task": "kitchen/light_switch", "label": "PSL (SAC, local state)",
                            "metric": "success_rate", "n_seeds": 3, "iqm": 0.0}])
     text = shortfalls_markdown(table, short, 0.9)
-    assert "Of the 3 `learning` shortfalls, 1 reached it in an earlier evaluation" in text
+    assert ("Of the 6 shortfalls, 3 reached success >= 0.9 in an earlier evaluation and lost it "
+            "by the final one (learning 2, termination check 1).") in text
     assert "| learning | 1.00 | 2 of 4 |" in text and "| learning | 0.20 | 0 of 3 |" in text
+    assert "| learning | 0.95 | 1 of 3 |" in text                   # the gap is not an evaluation
+    assert text.count("| learning |  | – |") == 2                     # no history to show
