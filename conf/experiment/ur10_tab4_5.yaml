@@ -2,8 +2,9 @@
 # ur10_space_assembly_thesis Tab. 4-5 (§4.3-4.6): tabular Q-learning vs DQN on reach, DQN on
 # pick-and-place, each beside the random floor, 5 seeds; under the thesis's protocol (one fixed
 # target per seed, `*_fixed`) and on held-out targets (a new target every training episode,
-# scored on 20 fixed unseen ones). Run it with
-#   python -m bench.reproduce experiment=ur10_tab4_5
+# scored on 20 fixed unseen ones). 60 runs: ~44 min on 2 cores (the cores busy 2303 s and 2645 s,
+# measured at b6c9179). Run it with
+#   python -m bench.reproduce experiment=ur10_tab4_5 hydra/launcher=local
 defaults:
   - override /budget: cpu
 
