@@ -27,12 +27,13 @@
 #   seeds though its place check held in none of those episodes (stricter than the suite's
 #   success: each ran its 25 steps and the success counted).
 # - Kitchen's evaluations are one outcome ten times: FrankaKitchen resets to the same state (its
-  noise is only added to observations, which the adapter leaves out), the Sequencing module
-  moves the arm to the same pose, and the policy's mean acts, so all 340 Kitchen evaluation rows
-  (PSL and E2E, every experiment) have a return std of 0 and a success of 0 or 1. A Kitchen
-  seed's final success is one episode; its training episodes (sampled actions) say more: K-Kettle
-  from 0.01 ends 1.0, 0.0, 0.0 while its last training episodes succeed at 0.62, 0.55, 0.51.
-- Each stage check takes its threshold from its suite's success condition, per object in
+#   noise is only added to observations, which the adapter leaves out), the Sequencing module
+#   moves the arm to the same pose, and the policy's mean acts, so all 340 Kitchen evaluation
+#   rows of the psl_* records (PSL and E2E) have a return std of 0 and a success of 0 or 1. A
+#   Kitchen seed's final success is one episode; its training episodes (sampled actions) say
+#   more: K-Kettle from 0.01 ends 1.0, 0.0, 0.0 while its last training episodes succeed at 0.62,
+#   0.55, 0.51.
+# - Each stage check takes its threshold from its suite's success condition, per object in
 #   conf/psl/plans/ (the generic 0.3 rad, 5 cm and 2 cm lift had ended Kitchen, Obstructed and
 #   Disassemble episodes before the suite counted the stage). The kettle's push counts only forward
 #   (§D.3.1), a knob's turn is its bar's principal axis, OS-Assembly's empty hole is seen by its
