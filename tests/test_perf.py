@@ -2,7 +2,7 @@
 measured through the seams, and the simulators are bench/baselines.py's alone."""
 import ast
 import platform
-import resource
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -66,14 +66,27 @@ def test_a_limit_is_met_at_or_under_it_and_a_rate_at_or_over_its_target():
     assert to_frame(rows).met.tolist() == [True, True, False, True, False]
 
 
+def heap_range() -> tuple[int, int]:
+    """This process's brk heap, from /proc/self/maps."""
+    for line in Path("/proc/self/maps").read_text().splitlines():
+        if line.endswith("[heap]"):
+            low, high = line.split()[0].split("-")
+            return int(low, 16), int(high, 16)
+    return 0, 0
+
+
 @pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc's malloc only")
-def test_a_freed_large_block_is_reused_not_faulted_in_again():
+def test_a_large_block_comes_from_the_heap_and_stays_there_when_freed():
     """After algos.retain_freed_memory (each training run and bench.perf call it) a 256 MiB block
-    freed and asked for again comes back from the heap. glibc's default maps it afresh: 65k page
-    faults (128 with transparent huge pages), against 0 here."""
+    comes from the heap, not a fresh mapping (glibc's default past its <= 32 MiB mmap threshold,
+    unmapped again at its free), and freeing it does not shrink the heap: the next request can
+    take the same pages without faulting them in (0 faults in a fresh process, 65k by default;
+    a small object allocated in between can split the freed block, so that count is not
+    asserted)."""
     import algos
     algos.retain_freed_memory()
-    torch.ones(1 << 26)   # 256 MiB of float32, freed at once
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
-    torch.ones(1 << 26)
-    assert resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before < 32
+    block = torch.ones(1 << 26)   # 256 MiB of float32
+    low, high = heap_range()
+    assert low <= block.data_ptr() < high
+    del block
+    assert heap_range()[1] >= high   # not trimmed (reading the maps may grow it)
