@@ -2,12 +2,12 @@
 measured through the seams, and the simulators are bench/baselines.py's alone."""
 import ast
 import platform
-from pathlib import Path
+import subprocess
+import sys
 
 import numpy as np
 import pandas as pd
 import pytest
-import torch
 
 from tests.conftest import ROOT, run_cli
 
@@ -66,13 +66,25 @@ def test_a_limit_is_met_at_or_under_it_and_a_rate_at_or_over_its_target():
     assert to_frame(rows).met.tolist() == [True, True, False, True, False]
 
 
-def heap_range() -> tuple[int, int]:
-    """This process's brk heap, from /proc/self/maps."""
-    for line in Path("/proc/self/maps").read_text().splitlines():
-        if line.endswith("[heap]"):
-            low, high = line.split()[0].split("-")
-            return int(low, 16), int(high, 16)
-    return 0, 0
+HEAP_CHECK = """
+import sys
+from pathlib import Path
+import torch
+import algos
+
+def heap():   # the brk heap, from /proc/self/maps (one or more lines: a madvise splits it)
+    bounds = [int(bound, 16) for line in Path("/proc/self/maps").read_text().splitlines()
+              if line.endswith("[heap]") for bound in line.split()[0].split("-")]
+    return (min(bounds), max(bounds)) if bounds else (0, 0)
+
+if sys.argv[1] == "retain":
+    algos.retain_freed_memory()
+block = torch.ones(1 << 26)   # 256 MiB of float32
+low, high = heap()
+from_heap = low <= block.data_ptr() < high
+del block
+print(from_heap, heap()[1] >= high)   # not trimmed (reading the maps may grow it)
+"""
 
 
 @pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc's malloc only")
@@ -80,13 +92,11 @@ def test_a_large_block_comes_from_the_heap_and_stays_there_when_freed():
     """After algos.retain_freed_memory (each training run and bench.perf call it) a 256 MiB block
     comes from the heap, not a fresh mapping (glibc's default past its <= 32 MiB mmap threshold,
     unmapped again at its free), and freeing it does not shrink the heap: the next request can
-    take the same pages without faulting them in (0 faults in a fresh process, 65k by default;
-    a small object allocated in between can split the freed block, so that count is not
-    asserted)."""
-    import algos
-    algos.retain_freed_memory()
-    block = torch.ones(1 << 26)   # 256 MiB of float32
-    low, high = heap_range()
-    assert low <= block.data_ptr() < high
-    del block
-    assert heap_range()[1] >= high   # not trimmed (reading the maps may grow it)
+    take the same pages without faulting them in (0 faults in a fresh process, 65k by default; a
+    small object allocated in between can split the freed block, so that count is not asserted).
+    In a fresh process each, as a training run starts: a test worker's heap has a history."""
+    def check(mode):
+        out = subprocess.run([sys.executable, "-c", HEAP_CHECK, mode], cwd=ROOT, check=True,
+                             capture_output=True, text=True).stdout.split()
+        return out == ["True", "True"]
+    assert check("retain") and not check("default")
