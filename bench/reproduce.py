@@ -125,6 +125,12 @@ def to_markdown(table: pd.DataFrame, name: str, experiment: str | None = None) -
     return "\n".join(lines) + "\n"
 
 
+def _cause_counts(runs: pd.DataFrame) -> str:
+    """'learning 10, termination check 3': each cause's runs, the most first."""
+    return ", ".join(f"{cause} {n}" for cause, n in sorted(
+        runs.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
+
+
 def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) -> str:
     """The section under a PSL experiment's table (`shortfalls_below: <success>` in its config):
     how many tasks a PSL row meets `met_at` on, and each completed PSL run short of it with the
@@ -133,12 +139,10 @@ def shortfalls_markdown(table: pd.DataFrame, runs: pd.DataFrame, met_at: float) 
     psl = table[(table.metric == "success_rate") & table.label.str.startswith("PSL")]
     met = sorted(set(psl[(psl.n_seeds >= 3) & (psl.iqm >= met_at)].task))
     short = runs[runs.cause != "met"]
-    counts = ", ".join(f"{cause} {n}" for cause, n in sorted(
-        short.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
+    counts = _cause_counts(short)
     # reached the bar in an evaluation and lost it by the final one (a final success is known)
     lost = short[(short.evals_met > 0) & short.success_rate.notna()]
-    lost_counts = ", ".join(f"{cause} {n}" for cause, n in sorted(
-        lost.cause.value_counts().items(), key=lambda item: (-item[1], item[0])))
+    lost_counts = _cause_counts(lost)
     lines = ["", f"## PSL's shortfalls at the final evaluation (success < {met_at:g})", "",
              (f"Tasks where a PSL row's IQM is >= {met_at:g} over >= 3 seeds: {len(met)} of "
               f"{psl.task.nunique()}" + (f" ({', '.join(met)})" if met else "") + ". "
