@@ -201,6 +201,10 @@ def _sb3(name: str):
 
 
 def _sb3_training(sb3, learning_starts: int):
+    from stable_baselines3.common.logger import Logger
+    # the logger SB3 makes itself writes nothing at verbose=0 but leaves an empty
+    # /tmp/SB3-<time> folder at every learn(): one with no outputs makes none
+    sb3.set_logger(Logger(folder=None, output_formats=[]))
     sb3.learn(learning_starts + 1)   # fill its buffer, so the timed part is steady training
     return lambda n: sb3.learn(n, reset_num_timesteps=False)
 

@@ -42,10 +42,14 @@ def test_perf_reaches_ours_only_through_the_seams():
 
 @pytest.mark.extended
 @pytest.mark.slow
-def test_perf_quick_writes_csv_and_markdown(tmp_path):
+def test_perf_quick_writes_csv_and_markdown(tmp_path, monkeypatch):
+    temp = tmp_path / "tmp"   # the run's temporary folder: what it leaves there, it leaves anywhere
+    temp.mkdir()
+    monkeypatch.setenv("TMPDIR", str(temp))
     # on every core's thread: in a fork of a pytest worker it once hung past 600 s (29 s alone)
     result = run_cli("bench.perf", "--quick", "--out", str(tmp_path), timeout=600, fresh=True)
     assert result.returncode == 0, result.stderr[-2000:]
+    assert not list(temp.glob("SB3-*")), "SB3's learn() left its logger's folders behind"
     table = pd.read_csv(tmp_path / "perf.csv")
     assert {"P1", "P2", "P3", "P4"} <= set(table.check)
     assert {"ur10", "dmc", "gym"} <= set(table[table.check == "P1"].family)
