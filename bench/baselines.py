@@ -28,6 +28,12 @@ from tasks import render
 
 
 # --- P1: the simulators' own steps -------------------------------------------------------------
+def _drawn(sample, n: int) -> list:
+    """`n` random actions drawn before the clock starts, as ours are (bench.perf._ours): each
+    loop times its simulator's step, not its sampler."""
+    return [sample() for _ in range(n)]
+
+
 def ur10_poses(cfg: dict, steps: int):
     """`steps` random joint poses through the arm model: MuJoCo's forward pass with contacts."""
     from tasks.ur10_model import ArmModel
@@ -63,12 +69,12 @@ def dmc_steps(cfg: dict, steps: int):
             env.physics.render(size, size, camera_id=camera, render_flag_overrides=flags)
 
     spec = env.action_spec()
+    actions = _drawn(lambda: np.random.uniform(spec.minimum, spec.maximum), steps)
     env.reset()
     observe()
 
     def run():
-        for _ in range(steps):
-            action = np.random.uniform(spec.minimum, spec.maximum)
+        for action in actions:
             for _ in range(repeat):
                 last = env.step(action).last()
                 if last:
@@ -84,10 +90,12 @@ def gym_steps(cfg: dict, steps: int):
     import gymnasium
     env = gymnasium.make(cfg["env_id"])
     env.reset(seed=0)
+    env.action_space.seed(0)
+    actions = _drawn(env.action_space.sample, steps)
 
     def run():
-        for _ in range(steps):
-            _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        for action in actions:
+            _, _, terminated, truncated, _ = env.step(action)
             if terminated or truncated:
                 env.reset()
     return run
@@ -133,22 +141,24 @@ def manipulation_steps(family: str, cfg: dict, steps: int) -> tuple[str, object]
         gymnasium.register_envs(gymnasium_robotics)   # FrankaKitchen-v1
         env = gymnasium.make("FrankaKitchen-v1", disable_env_checker=True, max_episode_steps=10**9)
         env.reset(seed=0)
-        step, name = lambda: env.step(env.action_space.sample()), "gymnasium-robotics env.step"
+        sample, step, name = env.action_space.sample, env.step, "gymnasium-robotics env.step"
     elif family == "metaworld":
         suite_env = manipulation_scene(family, cfg).env
 
-        def step():   # Meta-World raises on a step past its 500-step limit: reset there
-            if suite_env.step(suite_env.action_space.sample())[3]:
+        def step(action):   # Meta-World raises on a step past its 500-step limit: reset there
+            if suite_env.step(action)[3]:
                 suite_env.reset()
-        name = "Meta-World env.step"
+        sample, name = suite_env.action_space.sample, "Meta-World env.step"
     else:
         scene = manipulation_scene(family, cfg)
         low, high = scene.action_low, scene.action_high
-        step, name = lambda: scene.env.step(np.random.uniform(low, high)), "robosuite env.step"
+        sample, step, name = (lambda: np.random.uniform(low, high)), scene.env.step, \
+            "robosuite env.step"
+    actions = _drawn(sample, steps)
 
     def run():
-        for _ in range(steps):
-            step()
+        for action in actions:
+            step(action)
     return name, run
 
 

@@ -81,13 +81,17 @@ def _task(task: str, *overrides) -> dict:
 
 
 def _ours(env, n: int):
-    """n random-action steps through our TorchRL env, resetting where an episode ends."""
+    """n random-action steps through our TorchRL env, resetting where an episode ends. The
+    actions are drawn before the clock starts, as the baselines' are: `env.action_spec.rand()`
+    takes ~40 us a draw (a third of HalfCheetah's whole gymnasium step), and a training loop's
+    actions come from its policy."""
+    actions = [env.action_spec.rand() for _ in range(n)]
     state = {"td": env.reset()}
 
     def run():
         td = state["td"]
-        for _ in range(n):
-            td["action"] = env.action_spec.rand()
+        for action in actions:
+            td["action"] = action
             _, td = env.step_and_maybe_reset(td)
         state["td"] = td
     return run
