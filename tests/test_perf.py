@@ -40,6 +40,26 @@ def test_perf_reaches_ours_only_through_the_seams():
     assert not internals
 
 
+def test_p1_loops_draw_their_actions_before_the_clock_starts(monkeypatch):
+    # a draw through TorchRL's spec costs a third of HalfCheetah's step: timed, it was ours alone
+    import gymnasium
+
+    import tasks
+    from bench import baselines, perf
+    cfg = perf._task("gym/half_cheetah")
+    env = tasks.make(cfg, seed=0)
+    ours, theirs = perf._ours(env, 5), baselines.gym_steps(cfg, 5)
+    draws, spec_rand, box_sample = [], type(env.action_spec).rand, gymnasium.spaces.Box.sample
+
+    def counted(side, draw):
+        return lambda *args, **kwargs: draws.append(side) or draw(*args, **kwargs)
+    monkeypatch.setattr(type(env.action_spec), "rand", counted("ours", spec_rand))
+    monkeypatch.setattr(gymnasium.spaces.Box, "sample", counted("gym", box_sample))
+    ours()
+    theirs()
+    assert draws == []
+
+
 @pytest.mark.extended
 @pytest.mark.slow
 def test_perf_quick_writes_csv_and_markdown(tmp_path, monkeypatch):
