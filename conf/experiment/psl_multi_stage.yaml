@@ -7,9 +7,11 @@
 # E2E run 7 min on K-MS-3: ~6 h with both cores). The pixel version is psl_multi_stage_paper.
 # Run it with
 #   python -m bench.reproduce experiment=psl_multi_stage hydra/launcher=local
-# What the runs show: PSL (SAC, local state) completes no stage of the 8 tasks on seed 0. On K-MS-3
-# the final policy pushes the kettle to Kitchen's own success in 10 of 10 episodes (return 1.0),
-# but the push check from vision (the kettle moved forward by the success's distance, §D.3.1) does
+# What the runs show: PSL (SAC, local state) completes no stage of the 8 tasks on any of 3 seeds
+# (0.0 on all 24 runs; each reaches its first stage, the Sequencing module never fails; K-MS-4/5
+# begin with the microwave and K-MS-3 with the kettle, 0.0 in single-stage at this config too). On
+# K-MS-3 seed 0 the final policy pushes the kettle to Kitchen's own success in 10 of 10
+# episodes (return 1.0), but the push check from vision (the kettle moved forward by the success's distance, §D.3.1) does
 # not hold within the stage's 25 steps, so the plan goes no further; in single-stage K-Kettle the
 # same check held before Kitchen's success. The check and Kitchen's 7-dof pose distance disagree
 # both ways (not changed: it moves every Kitchen kettle record).
