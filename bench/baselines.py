@@ -152,8 +152,8 @@ def manipulation_steps(family: str, cfg: dict, steps: int) -> tuple[str, object]
     else:
         scene = manipulation_scene(family, cfg)
         low, high = scene.action_low, scene.action_high
-        sample, step, name = (lambda: np.random.uniform(low, high)), scene.env.step, \
-            "robosuite env.step"
+        sample, step = (lambda: np.random.uniform(low, high)), scene.env.step
+        name = "robosuite env.step"
     actions = _drawn(sample, steps)
 
     def run():
