@@ -30,21 +30,26 @@ os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
 # frames of a test's run never pay back (a long run's thousands do: set here only).
 os.environ.setdefault("GALLIVM_PERF", "nopt")
 
-import algos
-import bench.train  # noqa: F401 - preloaded: every forked CLI run starts with it imported
-import tasks
 from bench.config import CONF_DIR
 
 # Tests share the cores with each other (pytest -n): one thread each, and forked children (below)
 # never inherit a running thread pool.
 torch.set_num_threads(1)
-for family in tasks.FAMILIES:  # the simulators too: what each CLI run would import is paid once
-    tasks.family_module(family)
-for algo in algos.ALGOS:      # and the learners (TorchRL's losses, replay buffers)
-    algos.module(algo)
-# What is loaded now lives as long as the process: out of the collector's sight, the collection
-# after each test (free_simulators) walks what the test made, not every module (0.3 s -> ms).
-gc.freeze()
+
+
+def _preload_what_runs_import():
+    """Every simulator and learner, imported once by the process that runs the tests: each
+    forked CLI run (below) then starts with them loaded. What is loaded now lives as long as the
+    process: out of the collector's sight, the collection after each test (free_simulators)
+    walks what the test made, not every module (0.3 s -> ms)."""
+    import algos
+    import bench.train  # noqa: F401
+    import tasks
+    for family in tasks.FAMILIES:
+        tasks.family_module(family)
+    for algo in algos.ALGOS:
+        algos.module(algo)
+    gc.freeze()
 
 
 def run_cli(module: str, *args, timeout=600, cwd=ROOT, fresh=False) -> subprocess.CompletedProcess:
@@ -165,6 +170,10 @@ def in_fork(function, *args, timeout=600):
 
 # ------------------------------------------------------------------ tests in forks of their own
 def pytest_configure(config):
+    # pytest-xdist's controller (-n N, N > 0) runs no test: its 6-7 s of imports would come
+    # before the workers even start
+    if not config.getoption("numprocesses", None) or hasattr(config, "workerinput"):
+        _preload_what_runs_import()
     config.addinivalue_line("markers", "forked: run each test in a fork of the test process, so "
                                        "that what it leaks dies with the fork")
     config.addinivalue_line("markers", "slow: among the longest tests (~20 s and more); they "

@@ -261,6 +261,8 @@ def test_runs_outside_an_experiment_stand_beside_the_rows_of_their_config(tmp_pa
     assert len(board) == 1    # no rows for the configs the demo did not run
 
 
+# figures drawn with matplotlib (4-6 s a test): beyond the fast tier
+@pytest.mark.extended
 def test_damaged_records_are_skipped_with_one_line_each(tmp_path, capsys):
     from bench import plots
     for seed in range(3):

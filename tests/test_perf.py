@@ -111,6 +111,8 @@ print(from_heap, heap()[1] >= high)   # not trimmed (reading the maps may grow i
 """
 
 
+# two fresh interpreters (torch and TorchRL imported in each: ~12 s): beyond the fast tier
+@pytest.mark.extended
 @pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="glibc's malloc only")
 def test_a_large_block_comes_from_the_heap_and_stays_there_when_freed():
     """After algos.retain_freed_memory (each training run and bench.perf call it) a 256 MiB block

@@ -133,6 +133,8 @@ def test_leaderboard_from_records(records, tmp_path):
     assert floor.verdict == "better"   # fewer steps than the thesis's untrained robot
 
 
+# figures drawn with matplotlib (4-6 s a test): beyond the fast tier
+@pytest.mark.extended
 def test_reproduction_table_from_records(records, tmp_path):
     root = tmp_path
     assert reproduce.main(["experiment=ur10_tab4_5", "--no-run", "--root", str(root),
@@ -149,6 +151,8 @@ def test_reproduction_table_from_records(records, tmp_path):
     assert (root / "leaderboard.csv").exists()
 
 
+# figures drawn with matplotlib (4-6 s a test): beyond the fast tier
+@pytest.mark.extended
 def test_plots_from_records(records, tmp_path):
     out = tmp_path / "plots"
     assert plots.main(["--records", str(records), "--out", str(out)]) == 0
