@@ -23,7 +23,8 @@ its terms are computed on plain tensors (`losses`): through ClipPPOLoss a miniba
 ~7 ms of TensorDict machinery (functional parameter swaps, distribution objects, keyed lookups)
 around ~0.1 ms of arithmetic. The ops are its ops in its order, draws included (the Monte-Carlo
 entropy of the tanh head), so a seeded run gives the numbers it gave; tests/test_ppo.py holds the
-two side by side.
+two side by side. `compile: true` runs `losses` and the draw through torch.compile and Adam fused
+(algos.compiled): a seeded run of its own, not eager's numbers.
 """
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ from torchrl.modules import MLP, IndependentNormal, ProbabilisticActor, TanhNorm
 from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.value import GAE
 
-from algos import Algorithm, TanhGaussian
+from algos import Algorithm, TanhGaussian, adam, compiled
 
 # What a minibatch of the loss reads, from the collected batch and GAE's outputs
 LOSS_KEYS = ("observation", "action", "action_log_prob", "advantage", "value_target",
@@ -151,9 +152,10 @@ class PPO(Algorithm):
                                 normalize_advantage=True, clip_value=cfg.get("clip_value"))
         self.lr = float(cfg["lr"])
         self.parameters = list(self.loss.parameters())
-        # foreach: one fused call per step over all tensors; the same numbers as the loop
-        self.optimizer = torch.optim.Adam(self.parameters, lr=self.lr,
-                                          eps=float(cfg.get("adam_eps", 1e-8)), foreach=True)
+        self.optimizer = adam(self.parameters, cfg, lr=self.lr,
+                              eps=float(cfg.get("adam_eps", 1e-8)))
+        self.minibatch_losses = compiled(self.losses, cfg)
+        self.draw = compiled(self._draw, cfg)
         self.anneal_lr_steps = cfg.get("anneal_lr_steps")
         self.gamma = float(cfg["gamma"])
         # the discounted return of each env so far, and its running spread (reward_norm)
@@ -173,23 +175,29 @@ class PPO(Algorithm):
         more than the env. Only the observation goes in standardised; `td` keeps the raw one."""
         obs = td["observation"] if self.obs_norm is None else self.obs_norm(td["observation"])
         with torch.no_grad():
-            head = self.policy_net(obs)
-            if self.discrete:
-                td["logits"] = head
-            else:
-                td["loc"], td["scale"] = head
-            if self.tanh is not None:
-                action, log_prob = (self.tanh.sample(*head) if explore
-                                    else (self.tanh.mode(head[0]), None))
-            else:
-                dist = _CategoricalFromLogits(head) if self.discrete else IndependentNormal(*head)
-                action = (dist.rsample() if dist.has_rsample else dist.sample()) if explore \
-                    else dist.deterministic_sample
-                log_prob = dist.log_prob(action) if explore else None
+            head, action, log_prob = self.draw(obs, explore)
+        if self.discrete:
+            td["logits"] = head
+        else:
+            td["loc"], td["scale"] = head
         td["action"] = action
         if log_prob is not None:
             td["action_log_prob"] = log_prob
         return td
+
+    def _draw(self, obs: torch.Tensor, explore: bool):
+        """The policy's head on `obs`, its action (drawn, or deterministic) and the draw's
+        log-probability (None when not exploring)."""
+        head = self.policy_net(obs)
+        if self.tanh is not None:
+            action, log_prob = (self.tanh.sample(*head) if explore
+                                else (self.tanh.mode(head[0]), None))
+        else:
+            dist = _CategoricalFromLogits(head) if self.discrete else IndependentNormal(*head)
+            action = (dist.rsample() if dist.has_rsample else dist.sample()) if explore \
+                else dist.deterministic_sample
+            log_prob = dist.log_prob(action) if explore else None
+        return head, action, log_prob
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         raw = batch["observation"]
@@ -212,7 +220,8 @@ class PPO(Algorithm):
         metrics = {}
         for _ in range(self.epochs):
             for index in torch.randperm(batch.numel()).split(self.minibatch_size):
-                losses = self.losses({key: value[index] for key, value in data.items()})
+                losses = self.minibatch_losses({key: value[index]
+                                                for key, value in data.items()})
                 loss = losses["loss_objective"] + losses["loss_critic"] + losses["loss_entropy"]
                 self.optimizer.zero_grad()
                 loss.backward()

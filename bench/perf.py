@@ -187,9 +187,10 @@ def _ours_training(agent, env):
 
 
 def p3_learner_row(task: str, algo: str, steps: int, sb3_builder, overrides=(), warmup=0,
-                   target=None) -> Row | None:
+                   target=None, variant="") -> Row | None:
     """Training frames/s of ours and of SB3 (`sb3_builder(cfg)`: its version and train(n), or
-    None without SB3) over `steps` env steps, both `warmup` steps in."""
+    None without SB3) over `steps` env steps, both `warmup` steps in; `variant` names what the
+    overrides change on our side."""
     import algos
     import tasks
     cfg = compose_config(f"task={task}", f"algo={algo}", *overrides)
@@ -203,8 +204,10 @@ def p3_learner_row(task: str, algo: str, steps: int, sb3_builder, overrides=(), 
     ours_train(warmup)
     sb3_rate, ours_rate = side_by_side(lambda: sb3_train(steps), lambda: ours_train(steps), steps,
                                        rounds=2)
-    return Row("P3", cfg.task.family, task, f"{algo} training", f"stable-baselines3 {sb3_version}",
-               sb3_rate, f"reprobench {algo}", ours_rate, "frames/s", target)
+    suffix = f" ({variant})" if variant else ""
+    return Row("P3", cfg.task.family, task, f"{algo} training{suffix}",
+               f"stable-baselines3 {sb3_version}", sb3_rate, f"reprobench {algo}{suffix}",
+               ours_rate, "frames/s", target)
 
 
 def p3_sac_row(steps: int, learning_starts: int) -> Row | None:
@@ -228,19 +231,23 @@ def p3_dqn_row(steps: int, learning_starts_batches: int = 8) -> Row | None:
         [f"algo.learning_starts_batches={learning_starts_batches}"], warmup=starts + 1)
 
 
-def p3_ppo_row(steps: int) -> Row | None:
+def p3_ppo_row(steps: int, compile_update: bool = False) -> Row | None:
     """PPO on HalfCheetah-v5 over whole rollouts, our PPO's settings (2048 frames per rollout,
-    10 epochs of minibatch 64, 2 x 64 tanh MLPs, GAE 0.95) on both sides."""
+    10 epochs of minibatch 64, 2 x 64 tanh MLPs, GAE 0.95) on both sides; `compile_update`: ours
+    with algo.compile=true, one rollout in (compiled by then)."""
     from bench import baselines
+    overrides, warmup = (["algo.compile=true"], 2048) if compile_update else ([], 0)
     return p3_learner_row("gym/half_cheetah", "ppo", steps,
-                          lambda cfg: baselines.sb3_ppo(cfg.task.env_id, cfg.algo),
-                          target=PPO_TARGET)
+                          lambda cfg: baselines.sb3_ppo(cfg.task.env_id, cfg.algo), overrides,
+                          warmup=warmup, target=PPO_TARGET,
+                          variant="compile" if compile_update else "")
 
 
-def _learner_rows() -> tuple[Row | None, Row | None, Row | None]:
-    """The P3 training rows at their full lengths: SAC, DQN and PPO beside SB3's."""
-    return (p3_sac_row(steps=1000, learning_starts=1000), p3_dqn_row(steps=2000),
-            p3_ppo_row(steps=2 * 2048))
+def _learner_rows() -> list[Row | None]:
+    """The P3 training rows at their full lengths: SAC, DQN and PPO (eager and compiled) beside
+    SB3's."""
+    return [p3_sac_row(steps=1000, learning_starts=1000), p3_dqn_row(steps=2000),
+            p3_ppo_row(steps=2 * 2048), p3_ppo_row(steps=2 * 2048, compile_update=True)]
 
 
 def p3_drqv2_row(updates: int, rounds: int) -> Row:
@@ -417,30 +424,30 @@ def main(argv=None) -> int:
     algos.retain_freed_memory()   # as a training run does (bench.runner), for both sides
     p1_steps, p1_rounds = (200, 2) if args.quick else (2000, 5)
     if args.p1_family:
-        rows, sac, dqn, ppo = p1_rows(p1_steps, p1_rounds, families=(args.p1_family,)), *[None] * 3
+        rows, learners = p1_rows(p1_steps, p1_rounds, families=(args.p1_family,)), []
     elif args.manipulation:
         frames, rounds = (5, 2) if args.quick else (50, 3)
         rows = (p1_rows(p1_steps, p1_rounds, families=tuple(MANIPULATION_TASKS))
                 + manipulation_p2_rows(frames, rounds))
-        sac = dqn = ppo = None
+        learners = []
     elif args.learners:
-        rows, (sac, dqn, ppo) = [p3_drqv2_row(updates=5, rounds=3)], _learner_rows()
+        rows, learners = [p3_drqv2_row(updates=5, rounds=3)], _learner_rows()
     elif args.replay:
-        rows, sac, dqn, ppo = [replay_memory_row(750_000, 3, args.replay_dir)], None, None, None
+        rows, learners = [replay_memory_row(750_000, 3, args.replay_dir)], []
     elif args.quick:
         rows = (p1_rows(p1_steps, p1_rounds, families=("ur10", "dmc", "gym", "kelo", "robosuite"))
                 + p2_rows(frames=10, rounds=2, task_names=RENDER_TASKS[:1])
                 + [p3_drqv2_row(updates=1, rounds=1), replay_memory_row(5000, 1, args.replay_dir)])
-        sac = p3_sac_row(steps=50, learning_starts=300)
-        dqn = p3_dqn_row(steps=50, learning_starts_batches=1)
-        ppo = None   # a PPO rollout is 2048 steps: too long for --quick
+        # no PPO: a rollout is 2048 steps, too long for --quick
+        learners = [p3_sac_row(steps=50, learning_starts=300),
+                    p3_dqn_row(steps=50, learning_starts_batches=1)]
     else:
         rows = (p1_rows(p1_steps, p1_rounds)
                 + p2_rows(frames=100, rounds=3, task_names=RENDER_TASKS)
                 + manipulation_p2_rows(frames=50, rounds=3) + [p3_drqv2_row(updates=5, rounds=3)]
                 + [replay_memory_row(750_000, 3, args.replay_dir)])
-        sac, dqn, ppo = _learner_rows()
-    rows += [row for row in (sac, dqn, ppo) if row]
+        learners = _learner_rows()
+    rows += [row for row in learners if row]
     frame = to_frame(rows)
     if (args.p1_family or args.manipulation or args.learners or args.replay) \
             and (args.out / "perf.csv").exists():

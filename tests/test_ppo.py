@@ -1,4 +1,5 @@
 """PPO's input standardisation and reward clipping (algos/ppo.py)."""
+import pandas as pd
 import pytest
 import torch
 from tensordict import TensorDict
@@ -209,3 +210,52 @@ def test_the_loss_is_torchrls_clipppoloss_to_the_last_bit(case, size):
     assert all(torch.equal(a, b) for a, b in zip(our_grads, reference_grads, strict=True))
     assert all(value.isfinite().all() for value in ours.values())
     assert reference["loss_objective"] != 0 and any(g.abs().sum() > 0 for g in our_grads)
+
+
+# --- algo.compile: the loss and the draw through torch.compile, Adam fused ---------------------
+@pytest.mark.extended
+def test_the_compiled_loss_is_the_eager_loss_up_to_rounding():
+    """Under algo.compile the same minibatch gives the eager terms and gradients to float
+    rounding (the draws differ: inductor has its own random numbers; the entropy's weight is 0
+    here), and the compiled draw acts inside the bounds."""
+    cfg = compose_cfg("task=ur10/reach_continuous", "algo=ppo", "algo.compile=true")
+    spec, action_spec = Composite(observation=Unbounded(shape=(3,))), Bounded(-0.5, 2.0, (2,))
+    torch.manual_seed(0)
+    ppo = algos.build(cfg.algo, spec, action_spec)
+    assert ppo.optimizer.defaults["fused"] and ppo.minibatch_losses is not ppo.losses
+    batch = _continuous_batch(done_at=(20, 63))
+    acted = ppo.act(batch.exclude("next", "action", "action_log_prob").clone(), explore=True)
+    assert action_spec.is_in(acted["action"]) and acted["action_log_prob"].isfinite().all()
+    batch["action"], batch["action_log_prob"] = acted["action"], acted["action_log_prob"] - 0.1
+    with torch.no_grad():
+        ppo.advantage(batch)
+    minibatch = {k: batch.get(k)[:32] for k in ppo_module.LOSS_KEYS}
+    results = []
+    for compute in (ppo.losses, ppo.minibatch_losses):
+        losses = compute(minibatch)
+        ppo.optimizer.zero_grad()
+        (losses["loss_objective"] + losses["loss_critic"] + losses["loss_entropy"]).backward()
+        results.append(([losses[k].detach() for k in ("loss_objective", "loss_critic")],
+                        [p.grad.clone() for p in ppo.parameters]))
+    (eager, eager_grads), (ours, our_grads) = results
+    torch.testing.assert_close(ours, eager, rtol=1e-5, atol=1e-6)
+    torch.testing.assert_close(our_grads, eager_grads, rtol=1e-4, atol=1e-6)
+    assert eager[0] != 0 and any(g.abs().sum() > 0 for g in our_grads)
+
+
+@pytest.mark.extended
+def test_a_compiled_run_is_seeded(tmp_path):
+    """Two compiled runs of one seed write the same eval.csv, each in a fresh interpreter (the
+    second finds the first's kernels in inductor's cache): compiled kernels are deterministic."""
+    from tests.conftest import run_cli
+    evals = []
+    for name in ("a", "b"):
+        result = run_cli("bench.train", "task=gym/half_cheetah", "algo=ppo", "algo.compile=true",
+                         "budget=smoke", "budget.total_steps=256", "budget.eval_every=128",
+                         "budget.eval_episodes=1", "task.max_episode_steps=64",
+                         "algo.frames_per_batch=64", "algo.epochs=2", "progress=false",
+                         f"hydra.run.dir={tmp_path / name}", fresh=True)
+        assert result.returncode == 0, result.stderr[-2000:]
+        evals.append(pd.read_csv(tmp_path / name / "eval.csv").drop(columns=["wall_s"]))
+    assert len(evals[0]) == 3 and evals[0]["updates"].iloc[-1] > 0
+    pd.testing.assert_frame_equal(*evals)

@@ -14,6 +14,7 @@ frames_per_batch: 2048       # frames collected per update
 epochs: 10
 minibatch_size: 64
 max_grad_norm: 0.5
+compile: false               # torch.compile the loss and the draw, Adam fused (algos.compiled): faster, not eager's bits
 obs_norm: false              # standardise observations by running statistics (see algos/ppo.py)
 reward_clip: null            # learn from rewards clipped to [-c, c] (see algos/ppo.py)
 # CleanRL's variant sets these (conf/algo/ppo_cleanrl.yaml); the values here change nothing
