@@ -12,7 +12,8 @@
 # What the runs show (the table has every number, and ends with each shortfall's cause):
 # - K-Slide is 1.0 on 3 of 3 seeds (first at >= 0.9 after 608, 619 and 850 trials; E2E 0.0).
 # - The default (temperature from 1.0) finds no success in any evaluation on RS-Lift, RS-Door,
-#   MW-Disassemble, K-Microwave, OS-Lift and OS-Push, 3 seeds each (13-22 min a run on one core).
+#   MW-Disassemble, K-Microwave, K-Light, K-Kettle, OS-Lift and OS-Push, 3 seeds each (13-27 min
+#   a run on one core); K-Burner ends 0.0, 1.0, 0.0 (seed 1 from its 8th evaluation, 766 trials).
 # - SAC's temperature from 0.01 instead of SB3's 1.0 (an entropy bonus of ~1 is ten times these
 #   suites' reward a step) lets the Kitchen learner find its sparse reward: K-Light, K-Burner and
 #   K-Kettle succeed in some evaluation on 3 of 3 seeds (first by 7.5k-20k), but the policy comes
@@ -30,7 +31,7 @@
 #   success: each ran its 25 steps and the success counted).
 # - Kitchen's evaluations are one outcome ten times: FrankaKitchen resets to the same state (its
 #   noise is only added to observations, which the adapter leaves out), the Sequencing module
-#   moves the arm to the same pose, and the policy's mean acts, so all 481 Kitchen evaluation
+#   moves the arm to the same pose, and the policy's mean acts, so all 535 Kitchen evaluation
 #   rows of the psl_* records (PSL and E2E) have a return std of 0 and a success of 0 or 1. A
 #   Kitchen seed's final success is one episode; its training episodes (sampled actions) say
 #   more: K-Kettle from 0.01 ends 1.0, 0.0, 0.0 while its last training episodes succeed at 0.62,
