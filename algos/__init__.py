@@ -146,7 +146,7 @@ def retain_freed_memory() -> None:
 def compiled(fn, cfg):
     """`fn`, a learner's loss evaluation, through torch.compile (inductor) when the algo's
     `compile` is set: its forward and backward become a few fused kernels in place of hundreds of
-    small ops (a PPO minibatch of 64 on a 2 x 64 MLP spent ~90% of its time dispatching them).
+    small ops (a PPO minibatch of 64 on a 2 x 64 MLP spent ~90% of its time outside its matmuls).
     The first call compiles (~5-25 s). Fused kernels round in their own order and inductor draws
     its own random numbers, so a compiled run is seeded and repeatable but not the eager run's
     numbers: off by default, so every committed record reruns from its command."""
@@ -155,7 +155,7 @@ def compiled(fn, cfg):
 
 def adam(params, cfg, **settings) -> torch.optim.Adam:
     """Adam over `params`: one foreach call per step (the per-tensor loop's numbers, bit for bit),
-    or under `compile` one fused kernel (a third of foreach's time on PPO's 12 tensors; other
+    or under `compile` one fused kernel (~40% of foreach's time on PPO's 12 tensors; other
     rounding, like the compiled loss)."""
     mode = {"fused": True} if cfg.get("compile", False) else {"foreach": True}
     return torch.optim.Adam(params, **settings, **mode)
